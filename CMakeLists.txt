@@ -1,0 +1,68 @@
+cmake_minimum_required(VERSION 3.25)
+project(binnacle VERSION 0.1.0 DESCRIPTION "Ship magnetic compass deviation toolkit" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(BINNACLE_WERROR "Treat compiler warnings as errors" OFF)
+option(BINNACLE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(BINNACLE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(BINNACLE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_library(binnacle_warnings INTERFACE)
+target_compile_options(binnacle_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(BINNACLE_WERROR)
+  target_compile_options(binnacle_warnings INTERFACE -Werror)
+endif()
+if(BINNACLE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+configure_file(src/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/binnacle/version.hpp @ONLY)
+
+add_library(binnacle
+  src/error.cpp
+  src/angle.cpp
+  src/coefficients.cpp
+  src/least_squares.cpp
+  src/model.cpp
+  src/simulator.cpp
+  src/analysis.cpp
+  src/table.cpp
+  src/conversion.cpp
+  src/swing_csv.cpp
+)
+target_include_directories(binnacle PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
+target_link_libraries(binnacle PUBLIC fmt::fmt PRIVATE Eigen3::Eigen binnacle_warnings)
+
+add_executable(binnacle_cli
+  apps/binnacle/main.cpp
+  apps/binnacle/cli_common.cpp
+  apps/binnacle/report.cpp
+  apps/binnacle/cmd_simulate.cpp
+  apps/binnacle/cmd_analyze.cpp
+  apps/binnacle/cmd_table.cpp
+  apps/binnacle/cmd_convert.cpp
+)
+set_target_properties(binnacle_cli PROPERTIES OUTPUT_NAME binnacle)
+target_link_libraries(binnacle_cli PRIVATE binnacle nlohmann_json::nlohmann_json CLI11::CLI11 binnacle_warnings)
+
+if(BINNACLE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(BINNACLE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+install(TARGETS binnacle_cli RUNTIME DESTINATION bin)

@@ -1,0 +1,181 @@
+#include "cli_common.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <sstream>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include "binnacle/angle.hpp"
+#include "binnacle/error.hpp"
+
+namespace binnacle::cli {
+
+std::string display_name(const std::string& name) { return name == "-" ? "stdin" : name; }
+
+std::string read_input(const std::string& name, std::size_t max_bytes) {
+    std::string out;
+    auto slurp = [&](std::istream& in) {
+        char buf[65536];
+        while (in) {
+            in.read(buf, sizeof buf);
+            out.append(buf, static_cast<std::size_t>(in.gcount()));
+            if (out.size() > max_bytes)
+                throw InputError(fmt::format("larger than {} MiB: refusing to read it", max_bytes >> 20), display_name(name));
+        }
+        if (in.bad()) throw InputError("read error", display_name(name));
+    };
+    if (name == "-") {
+        slurp(std::cin);
+        return out;
+    }
+    std::error_code ec;
+    if (std::filesystem::is_directory(name, ec)) throw InputError("is a directory, not a file", name);
+    std::ifstream f(name, std::ios::binary);
+    if (!f) throw InputError(fmt::format("cannot open: {}", std::strerror(errno)), name);
+    slurp(f);
+    return out;
+}
+
+void write_output(const std::string& path, const std::string& text) {
+    if (path.empty() || path == "-") {
+        std::cout << text << std::flush;
+        if (!std::cout) throw std::runtime_error("cannot write to standard output");
+        return;
+    }
+    namespace fs = std::filesystem;
+    const fs::path target(path);
+    const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+    std::string tmpl = (dir / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
+    int fd = ::mkstemp(tmpl.data());
+    if (fd < 0) throw std::runtime_error(fmt::format("{}: cannot create a file in {}: {}", path, dir.string(), std::strerror(errno)));
+    std::size_t done = 0;
+    while (done < text.size()) {
+        const ssize_t w = ::write(fd, text.data() + done, text.size() - done);
+        if (w < 0) {
+            if (errno == EINTR) continue;
+            const int err = errno;
+            ::close(fd);
+            ::unlink(tmpl.c_str());
+            throw std::runtime_error(fmt::format("{}: write failed: {}", path, std::strerror(err)));
+        }
+        done += static_cast<std::size_t>(w);
+    }
+    if (::fsync(fd) != 0 || ::close(fd) != 0) {
+        const int err = errno;
+        ::unlink(tmpl.c_str());
+        throw std::runtime_error(fmt::format("{}: write failed: {}", path, std::strerror(err)));
+    }
+    ::chmod(tmpl.c_str(), 0644);
+    if (std::rename(tmpl.c_str(), path.c_str()) != 0) {
+        const int err = errno;
+        ::unlink(tmpl.c_str());
+        throw std::runtime_error(fmt::format("{}: cannot replace the file: {}", path, std::strerror(err)));
+    }
+}
+
+CoefficientsDeg parse_coefficient_list(const std::string& text, const std::string& option) {
+    std::vector<double> v;
+    std::size_t start = 0;
+    for (;;) {
+        const std::size_t comma = text.find(',', start);
+        const std::string part = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        try {
+            v.push_back(Correction::parse(part).degrees());
+        } catch (const InputError& e) {
+            throw InputError(fmt::format("coefficient {} of A,B,C,D,E: {}", "ABCDE"[std::min<std::size_t>(v.size(), 4)],
+                                         e.reason()),
+                             option);
+        }
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+        if (v.size() > 5) break;
+    }
+    if (v.size() != 5)
+        throw InputError(fmt::format("expected five coefficients A,B,C,D,E in degrees (e.g. 0.3,-4.2,2.9,1.1,-0.2), "
+                                     "got {}",
+                                     v.size()),
+                         option);
+    return {v[0], v[1], v[2], v[3], v[4]};
+}
+
+bool looks_like_json(const std::string& text) {
+    for (char ch : text) {
+        if (ch == ' ' || ch == '\t' || ch == '\r' || ch == '\n') continue;
+        return ch == '{' || ch == '[';
+    }
+    return false;
+}
+
+AnalysisRecord read_analysis_json(const std::string& text, const std::string& source) {
+    nlohmann::json j;
+    try {
+        j = nlohmann::json::parse(text);
+    } catch (const nlohmann::json::parse_error& e) {
+        throw InputError(fmt::format("not valid JSON ({})", e.what()), source);
+    }
+    if (!j.is_object()) throw InputError("expected a JSON object as `binnacle analyze --json` prints it", source);
+    if (!j.contains("coefficients") || !j["coefficients"].is_object())
+        throw InputError("no object \"coefficients\" {A, B, C, D, E} (degrees)", source, 0, "coefficients");
+    AnalysisRecord r;
+    double* slots[] = {&r.coefficients.A, &r.coefficients.B, &r.coefficients.C, &r.coefficients.D, &r.coefficients.E};
+    const char* keys[] = {"A", "B", "C", "D", "E"};
+    for (int i = 0; i < 5; ++i) {
+        const auto& c = j["coefficients"];
+        if (!c.contains(keys[i]) || !c[keys[i]].is_number())
+            throw InputError("missing or not a number", source, 0, std::string("coefficients.") + keys[i]);
+        *slots[i] = c[keys[i]].get<double>();
+        if (!std::isfinite(*slots[i]) || std::fabs(*slots[i]) > 90.0)
+            throw InputError("not a plausible coefficient in degrees", source, 0, std::string("coefficients.") + keys[i]);
+    }
+    if (j.contains("lambda") && !j["lambda"].is_null()) {
+        if (!j["lambda"].is_number()) throw InputError("not a number", source, 0, "lambda");
+        const double l = j["lambda"].get<double>();
+        if (!(std::isfinite(l) && l > 0.0)) throw InputError("λ must be a positive number", source, 0, "lambda");
+        r.lambda = l;
+    }
+    return r;
+}
+
+nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+nlohmann::json to_json(const CoefficientsDeg& c) {
+    return {{"A", number_or_null(c.A)}, {"B", number_or_null(c.B)}, {"C", number_or_null(c.C)},
+            {"D", number_or_null(c.D)}, {"E", number_or_null(c.E)}};
+}
+
+void describe(CLI::App& app, const std::string& examples) { app.footer("\nExamples:\n" + examples); }
+
+}  // namespace binnacle::cli
+
+#include <sstream>
+
+#include "binnacle/analysis.hpp"
+#include "binnacle/swing_csv.hpp"
+
+namespace binnacle::cli {
+
+Coefficients load_coefficients(const std::string& list, const std::string& input) {
+    if (!list.empty() && !input.empty())
+        throw InputError("give either --coefficients or an input file, not both", "--coefficients");
+    if (!list.empty()) return from_degrees(parse_coefficient_list(list, "--coefficients"));
+    if (input.empty())
+        throw InputError("no coefficients: give --coefficients A,B,C,D,E (degrees) or a swing CSV / analysis JSON",
+                         "--coefficients");
+    const std::string text = read_input(input);
+    if (looks_like_json(text)) return from_degrees(read_analysis_json(text, display_name(input)).coefficients);
+    std::istringstream in(text);
+    return analyze_swing(read_swing_csv(in, display_name(input))).coefficients;
+}
+
+}  // namespace binnacle::cli

@@ -1,0 +1,65 @@
+// Shared pieces of the binnacle CLI: input, atomic output, the coefficient list, JSON helpers.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "binnacle/coefficients.hpp"
+
+namespace binnacle::cli {
+
+/// Exit statuses: POSIX habit, documented in the README.
+inline constexpr int exit_ok = 0;
+inline constexpr int exit_failure = 1;
+inline constexpr int exit_bad_input = 2;
+
+/// What a subcommand runs once the command line is parsed. Returns the exit status.
+using Runner = std::function<int()>;
+
+/// Reads the whole input: a file name, or "-" for standard input. Refuses more than `max_bytes`.
+/// Throws InputError naming the file when it cannot be read.
+std::string read_input(const std::string& name, std::size_t max_bytes = 64u << 20);
+
+/// The name used in messages: "stdin" for "-", else the name itself.
+std::string display_name(const std::string& name);
+
+/// Writes `text` to `path` ("-" or empty: standard output) atomically: to a temporary file in the same
+/// directory, flushed, then renamed over the target, so a failure never leaves a half-written file.
+void write_output(const std::string& path, const std::string& text);
+
+/// Parses "A,B,C,D,E" in degrees (each may use E/W notation, e.g. "0.5E"). Throws InputError naming
+/// `option`.
+CoefficientsDeg parse_coefficient_list(const std::string& text, const std::string& option);
+
+/// Coefficients (degrees) and, when present, λ, from the output of `binnacle analyze --json`.
+struct AnalysisRecord {
+    CoefficientsDeg coefficients;
+    std::optional<double> lambda;
+};
+AnalysisRecord read_analysis_json(const std::string& text, const std::string& source);
+
+/// True when the text looks like JSON (first non-blank character '{').
+bool looks_like_json(const std::string& text);
+
+nlohmann::json to_json(const CoefficientsDeg& c);
+
+/// A number for JSON: the value, or null if it is not finite (never a NaN in output).
+nlohmann::json number_or_null(double v);
+
+/// Adds the formatter and footer common to every subcommand (examples in --help).
+void describe(CLI::App& app, const std::string& examples);
+
+}  // namespace binnacle::cli
+
+namespace binnacle::cli {
+
+/// The exact coefficients from `--coefficients A,B,C,D,E` (degrees) or from an input file: the JSON that
+/// `binnacle analyze --json` prints, or a swing CSV (analysed on the spot). Exactly one must be given.
+Coefficients load_coefficients(const std::string& list, const std::string& input);
+
+}  // namespace binnacle::cli

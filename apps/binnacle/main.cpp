@@ -1,0 +1,53 @@
+// binnacle: the command-line tool. Exit 0 success, 1 failure, 2 bad input (one line on stderr naming the
+// input, line, field and reason).
+#include <exception>
+#include <iostream>
+
+#include "binnacle/error.hpp"
+#include "binnacle/version.hpp"
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+    using namespace binnacle::cli;
+    CLI::App app{"binnacle -- ship magnetic compass deviation: swing analysis, deviation table, simulator"};
+    app.set_version_flag("--version", std::string("binnacle ") + binnacle::version_string);
+    app.require_subcommand(1);
+    describe(app,
+             "  binnacle analyze examples/swing.csv            # coefficients A..E, λ and the table\n"
+             "  binnacle table --coefficients 0.3,-4.2,2.9,1.1,-0.2 --step 10\n"
+             "  binnacle convert --coefficients 0.3,-4.2,2.9,1.1,-0.2 --magnetic 090 --variation 3W\n"
+             "  binnacle simulate --ship examples/ship.json --step 45 -o swing.csv\n"
+             "Run 'binnacle COMMAND --help' for each command. Exit status: 0 ok, 1 failure, 2 bad input.");
+    Runner sim = add_simulate(app), ana = add_analyze(app), tab = add_table(app), con = add_convert(app);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        app.exit(e, std::cout, std::cerr);
+        return exit_bad_input;
+    }
+    try {
+        for (auto* sub : app.get_subcommands()) {
+            const std::string& name = sub->get_name();
+            if (name == "simulate") return sim();
+            if (name == "analyze") return ana();
+            if (name == "table") return tab();
+            if (name == "convert") return con();
+        }
+        return exit_failure;
+    } catch (const binnacle::InputError& e) {
+        std::cerr << "binnacle: " << e.what() << '\n';
+        return exit_bad_input;
+    } catch (const binnacle::DomainError& e) {
+        std::cerr << "binnacle: " << e.what() << '\n';
+        return exit_bad_input;
+    } catch (const std::exception& e) {
+        std::cerr << "binnacle: " << e.what() << '\n';
+        return exit_failure;
+    }
+}

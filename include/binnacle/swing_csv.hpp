@@ -1,0 +1,34 @@
+// binnacle/swing_csv.hpp -- the swing file: what `binnacle simulate` writes and `binnacle analyze` reads.
+//
+//   # comment lines and blank lines are skipped
+//   compass_course,deviation,hk_ratio
+//   000,1.5E,0.962
+//   045,-0.75,0.985
+//
+// Columns by header name, in any order: compass_course and deviation are required, hk_ratio (H_k/H,
+// dimensionless) is optional and may be empty on some lines; note (free text) is allowed and ignored.
+// Courses accept 045, 45.5, 45°30', NE; deviations 3.5, -2, 3.5E, 2W, 3°30'E. A UTF-8 byte-order mark
+// and CR LF line ends are accepted. Anything else is refused with an InputError naming the line and field:
+// a missing or unknown column, a wrong number of fields, text where a number belongs, NaN or infinity,
+// a line longer than 4096 bytes, more than 100 000 observations, an empty file.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "binnacle/observation.hpp"
+
+namespace binnacle {
+
+inline constexpr std::size_t swing_csv_max_line = 4096;
+inline constexpr std::size_t swing_csv_max_rows = 100000;
+
+/// Reads a swing; `source` names the input in messages ("swing.csv", "stdin").
+std::vector<Observation> read_swing_csv(std::istream& in, const std::string& source);
+
+/// Writes a swing in the same format, each value in the shortest text that reads back to the same double
+/// (so a simulated swing round-trips exactly). hk_ratio is written when any observation has it.
+void write_swing_csv(std::ostream& out, const std::vector<Observation>& observations);
+
+}  // namespace binnacle

@@ -1,0 +1,170 @@
+#include "binnacle/swing_csv.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <istream>
+#include <optional>
+#include <ostream>
+#include <string_view>
+
+#include <fmt/format.h>
+
+#include "binnacle/angle.hpp"
+#include "binnacle/error.hpp"
+
+namespace binnacle {
+namespace {
+
+std::string_view trim(std::string_view s) {
+    while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+    while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+    if (s.size() >= 2 && s.front() == '"' && s.back() == '"') s = s.substr(1, s.size() - 2);
+    return s;
+}
+
+std::vector<std::string_view> split(std::string_view line) {
+    std::vector<std::string_view> out;
+    std::size_t start = 0;
+    for (;;) {
+        const std::size_t comma = line.find(',', start);
+        out.push_back(trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
+        if (comma == std::string_view::npos) break;
+        start = comma + 1;
+    }
+    return out;
+}
+
+std::string shown(std::string_view s) {
+    if (s.size() > 40) return fmt::format("\"{}...\"", s.substr(0, 40));
+    return fmt::format("\"{}\"", s);
+}
+
+double parse_ratio(std::string_view text) {
+    double v = 0;
+    const char* end = text.data() + text.size();
+    auto [p, ec] = std::from_chars(text.data(), end, v);
+    if (ec != std::errc() || p != end)
+        throw InputError(fmt::format("{} is not a number (H_k/H is a ratio such as 0.97)", shown(text)));
+    if (!std::isfinite(v)) throw InputError(fmt::format("{} is not a finite number", shown(text)));
+    if (v <= 0.0) throw InputError(fmt::format("{} is not positive: H_k/H is a ratio of two field strengths", shown(text)));
+    if (v > 10.0) throw InputError(fmt::format("{} is not a plausible H_k/H (more than 10)", shown(text)));
+    return v;
+}
+
+enum class Column { compass_course, deviation, hk_ratio, note };
+
+}  // namespace
+
+std::vector<Observation> read_swing_csv(std::istream& in, const std::string& source) {
+    std::vector<Observation> out;
+    std::vector<Column> columns;
+    std::string buf(swing_csv_max_line + 2, '\0');
+    long line_no = 0;
+    bool header_seen = false;
+    while (true) {
+        in.getline(buf.data(), static_cast<std::streamsize>(buf.size()));
+        const auto got = static_cast<std::size_t>(in.gcount());
+        if (in.bad()) throw InputError("read error", source, line_no + 1);
+        if (got == 0 && in.eof()) break;
+        ++line_no;
+        if (in.fail() && !in.eof())
+            throw InputError(fmt::format("line longer than {} bytes: this is not a swing file", swing_csv_max_line),
+                             source, line_no);
+        std::string_view line(buf.data(), got > 0 && !in.eof() ? got - 1 : got);  // without the '\n'
+        if (line.find('\0') != std::string_view::npos)
+            throw InputError("NUL byte in the line: this is not a text file", source, line_no);
+        if (line_no == 1 && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);
+        if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+        const std::string_view bare = trim(line);
+        const bool last = in.eof();
+        if (bare.empty() || bare.front() == '#') {
+            if (last) break;
+            continue;
+        }
+        const auto fields = split(line);
+        if (!header_seen) {
+            header_seen = true;
+            bool has_kk = false, has_dev = false;
+            for (auto f : fields) {
+                std::string name(f);
+                std::transform(name.begin(), name.end(), name.begin(), [](unsigned char ch) { return std::tolower(ch); });
+                Column col;
+                if (name == "compass_course") col = Column::compass_course, has_kk = true;
+                else if (name == "deviation") col = Column::deviation, has_dev = true;
+                else if (name == "hk_ratio") col = Column::hk_ratio;
+                else if (name == "note") col = Column::note;
+                else if (!name.empty() && (std::isdigit(static_cast<unsigned char>(name[0])) || name[0] == '-'))
+                    throw InputError("the first line must be the header compass_course,deviation[,hk_ratio]; "
+                                     "it starts with a number",
+                                     source, line_no);
+                else
+                    throw InputError(fmt::format("unknown column {} (known: compass_course, deviation, hk_ratio, note)",
+                                                 shown(f)),
+                                     source, line_no);
+                if (std::find(columns.begin(), columns.end(), col) != columns.end())
+                    throw InputError(fmt::format("column {} appears twice", shown(f)), source, line_no);
+                columns.push_back(col);
+            }
+            if (!has_kk || !has_dev)
+                throw InputError(fmt::format("the header must name the columns compass_course and deviation "
+                                             "(missing: {})",
+                                             !has_kk ? "compass_course" : "deviation"),
+                                 source, line_no);
+            if (last) break;
+            continue;
+        }
+        if (fields.size() != columns.size())
+            throw InputError(fmt::format("{} field{} where the header has {}", fields.size(),
+                                         fields.size() == 1 ? "" : "s", columns.size()),
+                             source, line_no);
+        if (out.size() >= swing_csv_max_rows)
+            throw InputError(fmt::format("more than {} observations: this is not a swing", swing_csv_max_rows), source,
+                             line_no);
+        Observation o;
+        o.line = line_no;
+        for (std::size_t i = 0; i < fields.size(); ++i) {
+            const auto f = fields[i];
+            try {
+                switch (columns[i]) {
+                    case Column::compass_course:
+                        if (f.empty()) throw InputError("empty: every observation needs its compass course");
+                        o.compass_course_deg = Course::parse(f).degrees();
+                        break;
+                    case Column::deviation:
+                        if (f.empty()) throw InputError("empty: every observation needs its deviation");
+                        o.deviation_deg = Correction::parse(f).degrees();
+                        break;
+                    case Column::hk_ratio:
+                        if (!f.empty()) {
+                            o.hk_ratio = parse_ratio(f);
+                            o.has_hk_ratio = true;
+                        }
+                        break;
+                    case Column::note:
+                        break;
+                }
+            } catch (const InputError& e) {
+                static constexpr const char* names[] = {"compass_course", "deviation", "hk_ratio", "note"};
+                throw e.with_context(source, line_no, names[static_cast<int>(columns[i])]);
+            }
+        }
+        out.push_back(o);
+        if (last) break;
+    }
+    if (!header_seen) throw InputError("empty input: expected the header compass_course,deviation[,hk_ratio]", source);
+    if (out.empty()) throw InputError("no observations after the header", source);
+    return out;
+}
+
+void write_swing_csv(std::ostream& out, const std::vector<Observation>& obs) {
+    const bool hk = std::any_of(obs.begin(), obs.end(), [](const Observation& o) { return o.has_hk_ratio; });
+    out << (hk ? "compass_course,deviation,hk_ratio\n" : "compass_course,deviation\n");
+    for (const auto& o : obs) {
+        out << fmt::format("{},{}", o.compass_course_deg, o.deviation_deg == 0.0 ? 0.0 : o.deviation_deg);
+        if (hk) out << ',' << (o.has_hk_ratio ? fmt::format("{}", o.hk_ratio) : std::string());
+        out << '\n';
+    }
+}
+
+}  // namespace binnacle
