@@ -53,20 +53,30 @@ SimulatedHeading on_compass_course(const PoissonShip& s, const EarthField& fd, d
     auto g = [&](double theta) { return wrap_pi(on_magnetic_course(s, fd, theta).compass_course_rad - kk); };
     constexpr int steps = 360;
     const double step = 2.0 * pi / steps;
+    // Scan the half-open circle [θ₀, θ₀ + 2π) in 1° cells [tᵢ, tᵢ₊₁); a cell holds a root when g(tᵢ) = 0
+    // or g changes sign strictly inside it. A jump through ±π is only the wrap, not a root.
+    const double start = kk - 0.5 * step;
     double found = 0;
     int roots = 0;
-    double t0 = kk, g0 = g(t0);
+    double t0 = start, g0 = g(t0);
     for (int i = 1; i <= steps; ++i) {
-        const double t1 = kk + i * step, g1 = g(t1);
-        // A sign change with both values small is a root; a jump through ±π is only the wrap.
-        const bool root_here = (g0 == 0.0) || (g0 < 0.0 && g1 > 0.0) || (g0 > 0.0 && g1 < 0.0);
-        if (root_here && std::fabs(g0) < 1.0 && std::fabs(g1) < 1.0) {
+        const double t1 = start + i * step, g1 = g(t1);
+        if (g0 == 0.0) {
+            found = t0;
+            ++roots;
+        } else if (g1 != 0.0 && (g0 < 0.0) != (g1 < 0.0) && std::fabs(g0) < 1.0 && std::fabs(g1) < 1.0) {
             double lo = t0, hi = t1, glo = g0;
-            if (g0 != 0.0) {
-                for (int it = 0; it < 200 && hi - lo > 1e-16; ++it) {
-                    const double mid = 0.5 * (lo + hi), gm = g(mid);
-                    if (gm == 0.0) { lo = hi = mid; break; }
-                    if ((gm < 0.0) == (glo < 0.0)) { lo = mid; glo = gm; } else { hi = mid; }
+            for (int it = 0; it < 200 && hi - lo > 1e-16; ++it) {
+                const double mid = 0.5 * (lo + hi), gm = g(mid);
+                if (gm == 0.0) {
+                    lo = hi = mid;
+                    break;
+                }
+                if ((gm < 0.0) == (glo < 0.0)) {
+                    lo = mid;
+                    glo = gm;
+                } else {
+                    hi = mid;
                 }
             }
             found = 0.5 * (lo + hi);

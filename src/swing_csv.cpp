@@ -157,12 +157,27 @@ std::vector<Observation> read_swing_csv(std::istream& in, const std::string& sou
     return out;
 }
 
+namespace {
+/// The shortest text that reads back to the same double, but never in exponent notation (the reader
+/// refuses exponents: "3.5E" is 3.5° east). Values that would need an exponent (|v| < 1e-4 or so) are
+/// written fixed to 20 decimals: exact to 1e-20, far below any deviation or ratio that matters.
+std::string plain(double v) {
+    if (v == 0.0) return "0";
+    std::string s = fmt::format("{}", v);
+    if (s.find_first_of("eE") == std::string::npos) return s;
+    s = fmt::format("{:.20f}", v);
+    while (s.back() == '0') s.pop_back();
+    if (s.back() == '.') s.pop_back();
+    return s;
+}
+}  // namespace
+
 void write_swing_csv(std::ostream& out, const std::vector<Observation>& obs) {
     const bool hk = std::any_of(obs.begin(), obs.end(), [](const Observation& o) { return o.has_hk_ratio; });
     out << (hk ? "compass_course,deviation,hk_ratio\n" : "compass_course,deviation\n");
     for (const auto& o : obs) {
-        out << fmt::format("{},{}", o.compass_course_deg, o.deviation_deg == 0.0 ? 0.0 : o.deviation_deg);
-        if (hk) out << ',' << (o.has_hk_ratio ? fmt::format("{}", o.hk_ratio) : std::string());
+        out << plain(o.compass_course_deg) << ',' << plain(o.deviation_deg);
+        if (hk) out << ',' << (o.has_hk_ratio ? plain(o.hk_ratio) : std::string());
         out << '\n';
     }
 }

@@ -28,7 +28,9 @@ inline constexpr std::size_t swing_csv_max_rows = 100000;
 std::vector<Observation> read_swing_csv(std::istream& in, const std::string& source);
 
 /// Writes a swing in the same format, each value in the shortest text that reads back to the same double
-/// (so a simulated swing round-trips exactly). hk_ratio is written when any observation has it.
+/// (so a simulated swing round-trips exactly), never in exponent notation: a value that would need one
+/// (below about 1e-4) is written fixed to 20 decimals, exact to 1e-20. hk_ratio is written when any
+/// observation has it.
 void write_swing_csv(std::ostream& out, const std::vector<Observation>& observations);
 
 }  // namespace binnacle

@@ -1,0 +1,274 @@
+#include "cli_harness.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <system_error>
+
+#include <fcntl.h>
+#include <poll.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#ifndef BINNACLE_EXE
+#error "BINNACLE_EXE (the path of the binnacle executable) must be defined by the build"
+#endif
+#ifndef BINNACLE_EXAMPLES_DIR
+#error "BINNACLE_EXAMPLES_DIR must be defined by the build"
+#endif
+
+namespace binnacle::clitest {
+
+const std::string& exe_path() {
+    static const std::string path = BINNACLE_EXE;
+    return path;
+}
+
+fs::path examples_dir() { return fs::path(BINNACLE_EXAMPLES_DIR); }
+
+namespace {
+
+std::string shorten(const std::string& s, std::size_t n = 600) {
+    if (s.size() <= n) return s;
+    return s.substr(0, n) + "... (" + std::to_string(s.size()) + " bytes)";
+}
+
+void set_nonblocking(int fd) { ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) | O_NONBLOCK); }
+
+}  // namespace
+
+std::string RunResult::describe() const {
+    std::string s = "binnacle";
+    for (const auto& a : args) s += " " + (a.size() > 80 ? a.substr(0, 80) + "..." : a);
+    if (timed_out) s += "  -> TIMED OUT";
+    else if (exited) s += "  -> exit " + std::to_string(exit_code);
+    else s += "  -> killed by signal " + std::to_string(term_signal);
+    s += "\n--- stdout:\n" + shorten(out) + "\n--- stderr:\n" + shorten(err) + "\n";
+    return s;
+}
+
+RunResult run_process(const std::vector<std::string>& argv, const fs::path& cwd,
+                      const std::optional<std::string>& input, int timeout_seconds) {
+    RunResult r;
+    r.args.assign(argv.begin() + 1, argv.end());
+    std::signal(SIGPIPE, SIG_IGN);  // the child may exit without reading all of its input
+
+    int in_pipe[2] = {-1, -1}, out_pipe[2], err_pipe[2];
+    if (input && ::pipe2(in_pipe, O_CLOEXEC) != 0) throw std::system_error(errno, std::generic_category(), "pipe2");
+    if (::pipe2(out_pipe, O_CLOEXEC) != 0 || ::pipe2(err_pipe, O_CLOEXEC) != 0)
+        throw std::system_error(errno, std::generic_category(), "pipe2");
+
+    std::vector<char*> cargv;
+    for (const auto& a : argv) cargv.push_back(const_cast<char*>(a.c_str()));
+    cargv.push_back(nullptr);
+    const std::string cwd_s = cwd.string();
+
+    const pid_t pid = ::fork();
+    if (pid < 0) throw std::system_error(errno, std::generic_category(), "fork");
+    if (pid == 0) {
+        // Child: only async-signal-safe calls from here on.
+        if (::chdir(cwd_s.c_str()) != 0) ::_exit(126);
+        int in_fd = input ? in_pipe[0] : ::open("/dev/null", O_RDONLY);
+        if (in_fd < 0 || ::dup2(in_fd, 0) < 0 || ::dup2(out_pipe[1], 1) < 0 || ::dup2(err_pipe[1], 2) < 0)
+            ::_exit(126);
+        ::execv(cargv[0], cargv.data());
+        ::_exit(127);
+    }
+
+    ::close(out_pipe[1]);
+    ::close(err_pipe[1]);
+    int in_fd = -1;
+    if (input) {
+        ::close(in_pipe[0]);
+        in_fd = in_pipe[1];
+        set_nonblocking(in_fd);
+        if (input->empty()) {
+            ::close(in_fd);
+            in_fd = -1;
+        }
+    }
+    int out_fd = out_pipe[0], err_fd = err_pipe[0];
+    std::size_t written = 0;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(timeout_seconds);
+    char buf[65536];
+    while (out_fd >= 0 || err_fd >= 0) {
+        pollfd fds[3];
+        nfds_t n = 0;
+        int idx_out = -1, idx_err = -1, idx_in = -1;
+        if (out_fd >= 0) { idx_out = static_cast<int>(n); fds[n++] = {out_fd, POLLIN, 0}; }
+        if (err_fd >= 0) { idx_err = static_cast<int>(n); fds[n++] = {err_fd, POLLIN, 0}; }
+        if (in_fd >= 0) { idx_in = static_cast<int>(n); fds[n++] = {in_fd, POLLOUT, 0}; }
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+        if (left.count() <= 0) {
+            r.timed_out = true;
+            ::kill(pid, SIGKILL);
+            break;
+        }
+        const int pr = ::poll(fds, n, static_cast<int>(std::min<long long>(left.count(), 1000)));
+        if (pr < 0) {
+            if (errno == EINTR) continue;
+            throw std::system_error(errno, std::generic_category(), "poll");
+        }
+        auto drain = [&](int idx, int& fd, std::string& sink) {
+            if (idx < 0 || !(fds[idx].revents & (POLLIN | POLLHUP | POLLERR))) return;
+            const ssize_t got = ::read(fd, buf, sizeof buf);
+            if (got > 0) sink.append(buf, static_cast<std::size_t>(got));
+            else if (got == 0 || (errno != EINTR && errno != EAGAIN)) {
+                ::close(fd);
+                fd = -1;
+            }
+        };
+        drain(idx_out, out_fd, r.out);
+        drain(idx_err, err_fd, r.err);
+        if (idx_in >= 0 && (fds[idx_in].revents & (POLLOUT | POLLERR | POLLHUP))) {
+            const ssize_t w = ::write(in_fd, input->data() + written, input->size() - written);
+            if (w > 0) written += static_cast<std::size_t>(w);
+            if ((w < 0 && errno != EAGAIN && errno != EINTR) || written == input->size()) {
+                ::close(in_fd);  // EOF for the child, or it stopped reading (EPIPE)
+                in_fd = -1;
+            }
+        }
+    }
+    for (int fd : {in_fd, out_fd, err_fd})
+        if (fd >= 0) ::close(fd);
+    int status = 0;
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    if (WIFEXITED(status)) {
+        r.exited = true;
+        r.exit_code = WEXITSTATUS(status);
+    } else if (WIFSIGNALED(status)) {
+        r.term_signal = WTERMSIG(status);
+    }
+    return r;
+}
+
+bool contains_nan_or_inf(const std::string& text) {
+    std::string low(text);
+    std::transform(low.begin(), low.end(), low.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    auto letter = [&](std::size_t i) { return std::isalpha(static_cast<unsigned char>(low[i])) != 0; };
+    for (const char* tok : {"nan", "inf"}) {
+        for (std::size_t p = low.find(tok); p != std::string::npos; p = low.find(tok, p + 1)) {
+            const bool before_ok = p == 0 || !letter(p - 1);
+            std::size_t end = p + 3;
+            if (std::string_view(tok) == "inf" && low.compare(p, 8, "infinity") == 0) end = p + 8;
+            const bool after_ok = end >= low.size() || !letter(end);
+            if (before_ok && after_ok) return true;
+        }
+    }
+    return false;
+}
+
+std::string fixed(double v) {
+    char buf[512];
+    const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed);
+    if (res.ec != std::errc()) return "?";
+    return std::string(buf, res.ptr);
+}
+
+double angle_diff(double a, double b) {
+    double d = std::remainder(a - b, 360.0);
+    if (d <= -180.0) d += 360.0;
+    return d;
+}
+
+std::string slurp(const fs::path& path) {
+    std::ifstream f(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+}
+
+std::size_t count_lines(const std::string& text) {
+    return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
+
+void CliTest::SetUp() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string tag = std::string(info->test_suite_name()) + "." + info->name();
+    for (char& c : tag)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    if (tag.size() > 60) tag.resize(60);
+    std::string tmpl = (fs::temp_directory_path() / ("binnacle_cli_" + tag + "_XXXXXX")).string();
+    ASSERT_NE(::mkdtemp(tmpl.data()), nullptr) << "mkdtemp: " << std::strerror(errno);
+    dir_ = tmpl;
+}
+
+void CliTest::TearDown() {
+    std::error_code ec;
+    if (!dir_.empty()) fs::remove_all(dir_, ec);
+}
+
+fs::path CliTest::write_file(const std::string& name, const std::string& content) const {
+    const fs::path p = dir_ / name;
+    std::ofstream f(p, std::ios::binary | std::ios::trunc);
+    f.write(content.data(), static_cast<std::streamsize>(content.size()));
+    EXPECT_TRUE(f.good()) << "cannot write " << p;
+    return p;
+}
+
+std::string CliTest::read_file(const std::string& name) const { return slurp(dir_ / name); }
+
+std::vector<std::string> CliTest::listing() const {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir_)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+RunResult CliTest::bn(const std::vector<std::string>& args, const std::optional<std::string>& input) const {
+    std::vector<std::string> argv{exe_path()};
+    argv.insert(argv.end(), args.begin(), args.end());
+    RunResult r = run_process(argv, dir_, input);
+    EXPECT_FALSE(r.timed_out) << r.describe();
+    EXPECT_TRUE(r.exited) << "crashed: " << r.describe();
+    EXPECT_LT(r.exit_code, 128) << r.describe();
+    EXPECT_EQ(r.err.find("Sanitizer"), std::string::npos) << r.describe();
+    EXPECT_EQ(r.err.find("runtime error:"), std::string::npos) << r.describe();
+    if (r.exited && r.exit_code == 0) EXPECT_FALSE(contains_nan_or_inf(r.out)) << "nan/inf in output: " << r.describe();
+    return r;
+}
+
+nlohmann::json CliTest::bn_json(const std::vector<std::string>& args, const std::optional<std::string>& input) const {
+    const RunResult r = bn(args, input);
+    EXPECT_EQ(r.exit_code, 0) << r.describe();
+    EXPECT_EQ(r.err, "") << r.describe();
+    if (r.exit_code != 0) return nullptr;
+    return parse_json(r.out, r.describe());
+}
+
+nlohmann::json parse_json(const std::string& text, const std::string& what) {
+    try {
+        return nlohmann::json::parse(text);  // the whole text: one value, trailing garbage refused
+    } catch (const nlohmann::json::exception& e) {
+        ADD_FAILURE() << "not one JSON value (" << e.what() << "):\n" << what;
+        return nullptr;
+    }
+}
+
+std::vector<double> abcde(const nlohmann::json& obj, const std::string& what) {
+    std::vector<double> v;
+    if (!obj.is_object()) {
+        ADD_FAILURE() << what << " is not an object: " << obj.dump();
+        return {0, 0, 0, 0, 0};
+    }
+    for (const char* k : {"A", "B", "C", "D", "E"}) {
+        if (!obj.contains(k) || !obj[k].is_number()) {
+            ADD_FAILURE() << what << "." << k << " missing or not a number: " << obj.dump();
+            v.push_back(0);
+        } else {
+            v.push_back(obj[k].get<double>());
+        }
+    }
+    return v;
+}
+
+}  // namespace binnacle::clitest
