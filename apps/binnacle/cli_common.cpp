@@ -118,9 +118,9 @@ bool looks_like_json(const std::string& text) {
 }
 
 AnalysisRecord read_analysis_json(const std::string& text, const std::string& source) {
-    nlohmann::json j;
+    nlohmann::ordered_json j;
     try {
-        j = nlohmann::json::parse(text);
+        j = nlohmann::ordered_json::parse(text);
     } catch (const nlohmann::json::parse_error& e) {
         throw InputError(fmt::format("not valid JSON ({})", e.what()), source);
     }
@@ -147,9 +147,9 @@ AnalysisRecord read_analysis_json(const std::string& text, const std::string& so
     return r;
 }
 
-nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+nlohmann::ordered_json number_or_null(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); }
 
-nlohmann::json to_json(const CoefficientsDeg& c) {
+nlohmann::ordered_json to_json(const CoefficientsDeg& c) {
     return {{"A", number_or_null(c.A)}, {"B", number_or_null(c.B)}, {"C", number_or_null(c.C)},
             {"D", number_or_null(c.D)}, {"E", number_or_null(c.E)}};
 }

@@ -46,10 +46,10 @@ AnalysisRecord read_analysis_json(const std::string& text, const std::string& so
 /// True when the text looks like JSON (first non-blank character '{').
 bool looks_like_json(const std::string& text);
 
-nlohmann::json to_json(const CoefficientsDeg& c);
+nlohmann::ordered_json to_json(const CoefficientsDeg& c);
 
 /// A number for JSON: the value, or null if it is not finite (never a NaN in output).
-nlohmann::json number_or_null(double v);
+nlohmann::ordered_json number_or_null(double v);
 
 /// Adds the formatter and footer common to every subcommand (examples in --help).
 void describe(CLI::App& app, const std::string& examples);

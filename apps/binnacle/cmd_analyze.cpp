@@ -26,8 +26,8 @@ struct AnalyzeOptions {
     std::string output;
 };
 
-nlohmann::json analysis_json(const SwingAnalysis& a, const AnalyzeOptions& o) {
-    using nlohmann::json;
+nlohmann::ordered_json analysis_json(const SwingAnalysis& a, const AnalyzeOptions& o) {
+    using json = nlohmann::ordered_json;
     json j;
     j["software"] = {{"name", "binnacle"}, {"version", version_string}};
     j["input"] = display_name(o.input);

@@ -18,7 +18,7 @@ struct ConvertOptions {
     std::string output;
 };
 
-nlohmann::json course_json(const CourseSet& s) {
+nlohmann::ordered_json course_json(const CourseSet& s) {
     return {{"compass_course", s.compass.degrees()},   {"deviation", s.deviation.degrees()},
             {"magnetic_course", s.magnetic.degrees()}, {"variation", s.variation.degrees()},
             {"true_course", s.true_course.degrees()},  {"compass_error", s.compass_error.degrees()}};
@@ -80,7 +80,7 @@ Runner add_convert(CLI::App& app) {
             const CoefficientsDeg ex = to_degrees(exact);
             const CoefficientsDeg ap = fourier_coefficients(exact);
             if (o->json) {
-                nlohmann::json j = {{"coefficients", to_json(ex)},
+                nlohmann::ordered_json j = {{"coefficients", to_json(ex)},
                                     {"approximate", to_json(ap)},
                                     {"exact_coefficients", {{"A", exact.A}, {"B", exact.B}, {"C", exact.C},
                                                             {"D", exact.D}, {"E", exact.E}}}};

@@ -28,7 +28,7 @@ struct SimulateOptions {
     std::string output;
 };
 
-double number_field(const nlohmann::json& j, const char* key, const std::string& source, double fallback) {
+double number_field(const nlohmann::ordered_json& j, const char* key, const std::string& source, double fallback) {
     if (!j.contains(key)) return fallback;
     if (!j[key].is_number()) throw InputError("must be a number", source, 0, key);
     const double v = j[key].get<double>();
@@ -41,9 +41,9 @@ double number_field(const nlohmann::json& j, const char* key, const std::string&
 PoissonShip read_ship(const std::string& name, EarthField& field, bool H_given, bool Z_given) {
     const std::string text = read_input(name);
     const std::string src = display_name(name);
-    nlohmann::json j;
+    nlohmann::ordered_json j;
     try {
-        j = nlohmann::json::parse(text);
+        j = nlohmann::ordered_json::parse(text);
     } catch (const nlohmann::json::parse_error& e) {
         throw InputError(fmt::format("not valid JSON ({})", e.what()), src);
     }
@@ -160,14 +160,14 @@ Runner add_simulate(CLI::App& app) {
         const auto obs = simulate_swing(ship, field, course_list(*o), noise,
                                         o->magnetic ? SwingCourses::magnetic : SwingCourses::compass, !o->no_hk);
         if (o->json) {
-            nlohmann::json arr = nlohmann::json::array();
+            nlohmann::ordered_json arr = nlohmann::ordered_json::array();
             for (const auto& ob : obs) {
-                nlohmann::json row = {{"compass_course", ob.compass_course_deg}, {"deviation", ob.deviation_deg}};
+                nlohmann::ordered_json row = {{"compass_course", ob.compass_course_deg}, {"deviation", ob.deviation_deg}};
                 if (ob.has_hk_ratio) row["hk_ratio"] = ob.hk_ratio;
                 arr.push_back(row);
             }
             const Coefficients c = ship.coefficients(field);
-            nlohmann::json j = {{"coefficients", to_json(to_degrees(c))},
+            nlohmann::ordered_json j = {{"coefficients", to_json(to_degrees(c))},
                                 {"lambda", ship.lambda()},
                                 {"H", field.H},
                                 {"Z", field.Z},

@@ -6,8 +6,8 @@
 
 namespace binnacle::cli {
 
-nlohmann::json table_json(const std::vector<TableRow>& rows) {
-    nlohmann::json a = nlohmann::json::array();
+nlohmann::ordered_json table_json(const std::vector<TableRow>& rows) {
+    nlohmann::ordered_json a = nlohmann::ordered_json::array();
     for (const auto& r : rows)
         a.push_back({{"compass_course", r.compass_course_deg},
                      {"deviation", r.deviation_deg},

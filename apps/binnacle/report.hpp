@@ -11,7 +11,7 @@
 namespace binnacle::cli {
 
 /// [{compass_course, deviation, magnetic_course}, ...] in degrees: the `binnacle table --json` contract.
-nlohmann::json table_json(const std::vector<TableRow>& rows);
+nlohmann::ordered_json table_json(const std::vector<TableRow>& rows);
 
 /// "Largest deviation 4.2°W on compass course 262.0°: within the 3° limit."
 std::string largest_text(const LargestDeviation& big);

@@ -254,6 +254,13 @@ nlohmann::json parse_json(const std::string& text, const std::string& what) {
     }
 }
 
+const nlohmann::json& field(const nlohmann::json& j, const std::string& key) {
+    static const nlohmann::json null_value;
+    if (!j.is_object()) return null_value;
+    const auto it = j.find(key);
+    return it == j.end() ? null_value : *it;
+}
+
 std::vector<double> abcde(const nlohmann::json& obj, const std::string& what) {
     std::vector<double> v;
     if (!obj.is_object()) {

@@ -79,6 +79,9 @@ private:
 /// Parses the whole text as one JSON value (trailing text is an error); ADD_FAILURE and null on failure.
 nlohmann::json parse_json(const std::string& text, const std::string& what);
 
+/// j[key] when j is an object with that key, else a null (never inserts, never asserts).
+const nlohmann::json& field(const nlohmann::json& j, const std::string& key);
+
 /// The five keys A..E as numbers, in order; ADD_FAILURE for a missing or non-numeric key.
 std::vector<double> abcde(const nlohmann::json& obj, const std::string& what);
 

@@ -102,7 +102,7 @@ TEST_F(Cli, TableReadsStandardInput) {
     ASSERT_TRUE(by_csv_stdin.is_array());
     ASSERT_EQ(by_csv_stdin.size(), by_file.size());
     for (std::size_t i = 0; i < by_file.size(); ++i)
-        EXPECT_NEAR(by_csv_stdin[i]["deviation"].get<double>(), by_file[i]["deviation"].get<double>(), 1e-12) << i;
+        EXPECT_NEAR(field(by_csv_stdin[i], "deviation").get<double>(), field(by_file[i], "deviation").get<double>(), 1e-12) << i;
 }
 
 TEST_F(Cli, OutputFileInsteadOfStdout) {

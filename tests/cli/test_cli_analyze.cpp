@@ -1,0 +1,223 @@
+// binnacle analyze --json: the contract, refereed by binnacle simulate (the Poisson ship).
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "cli_harness.hpp"
+
+namespace binnacle::clitest {
+namespace {
+
+using Analyze = CliTest;
+using nlohmann::json;
+
+constexpr double kTight = 1e-9;  // noise-free swing: the exact model recovers the simulator's ship
+
+const double kDegPerRad = 180.0 / 3.14159265358979323846;
+
+/// The keys every analysis has, whatever the swing.
+void expect_core_contract(const json& a) {
+    ASSERT_TRUE(a.is_object()) << a.dump();
+    abcde(field(a, "coefficients"), "coefficients");
+    ASSERT_TRUE(a.contains("std_errors"));
+    for (double se : abcde(field(a, "std_errors"), "std_errors")) EXPECT_GE(se, 0.0);
+    ASSERT_TRUE(a.contains("residual_rms") && field(a, "residual_rms").is_number()) << a.dump();
+    EXPECT_GE(field(a, "residual_rms").get<double>(), 0.0);
+    for (const char* k : {"M", "N", "U", "V"}) ASSERT_TRUE(a.contains(k) && a[k].is_number()) << k;
+    // M = A − E and U = A + E in degrees; N = 1 + D and V = 1 − D with D dimensionless (exact = deg·π/180).
+    const auto c = abcde(field(a, "coefficients"), "coefficients");
+    EXPECT_NEAR(field(a, "M").get<double>(), c[0] - c[4], 1e-12);
+    EXPECT_NEAR(field(a, "U").get<double>(), c[0] + c[4], 1e-12);
+    EXPECT_NEAR(field(a, "N").get<double>(), 1.0 + c[3] / kDegPerRad, 1e-12);
+    EXPECT_NEAR(field(a, "V").get<double>(), 1.0 - c[3] / kDegPerRad, 1e-12);
+}
+
+void expect_coefficients(const json& a, const std::vector<double>& truth, double tol, const std::string& what) {
+    const auto got = abcde(field(a, "coefficients"), what);
+    const char* names = "ABCDE";
+    for (std::size_t i = 0; i < 5; ++i) EXPECT_NEAR(got[i], truth[i], tol) << what << " coefficient " << names[i];
+}
+
+TEST_F(Analyze, RecoversSimulatedCoefficientsAndLambda) {
+    const std::vector<std::string> sim = {"simulate", "--coefficients", "0.5,6,-4,2,0.3", "--lambda", "0.92",
+                                          "--step", "15"};
+    const RunResult to_stdout = bn(sim);
+    ASSERT_EQ(to_stdout.exit_code, 0) << to_stdout.describe();
+    std::vector<std::string> sim_o = sim;
+    sim_o.insert(sim_o.end(), {"-o", "swing.csv"});
+    const RunResult to_file = bn(sim_o);
+    ASSERT_EQ(to_file.exit_code, 0) << to_file.describe();
+    EXPECT_EQ(read_file("swing.csv"), to_stdout.out) << "-o and stdout should carry the same swing";
+    EXPECT_EQ(count_lines(to_stdout.out), 25u) << "header + 24 headings";
+
+    const json a = bn_json({"analyze", "swing.csv", "--json"});
+    expect_core_contract(a);
+    expect_coefficients(a, {0.5, 6, -4, 2, 0.3}, kTight, "analyze");
+    EXPECT_LT(field(a, "residual_rms").get<double>(), kTight);
+    ASSERT_TRUE(a.contains("lambda") && field(a, "lambda").is_number()) << a.dump();
+    EXPECT_NEAR(field(a, "lambda").get<double>(), 0.92, kTight);
+    ASSERT_TRUE(a.contains("lambda_mean") && field(a, "lambda_mean").is_number());
+    // The plain mean of H_k/H is biased off the 8 courses but stays near λ.
+    EXPECT_NEAR(field(a, "lambda_mean").get<double>(), 0.92, 0.05);
+    ASSERT_TRUE(a.contains("classical")) << "step 15 includes the 8 cardinal and intercardinal courses";
+    const auto cl = abcde(field(a, "classical"), "classical");
+    // The classical (approximate) formulas are first order: close to the exact values, not equal.
+    const std::vector<double> truth = {0.5, 6, -4, 2, 0.3};
+    for (std::size_t i = 0; i < 5; ++i) EXPECT_NEAR(cl[i], truth[i], 0.5) << "classical " << "ABCDE"[i];
+}
+
+TEST_F(Analyze, SimulatorPipedIntoAnalyze) {
+    const RunResult sim = bn({"simulate", "--coefficients", "0.5,6,-4,2,0.3", "--lambda", "0.92", "--step", "15"});
+    ASSERT_EQ(sim.exit_code, 0) << sim.describe();
+    const json a = bn_json({"analyze", "-", "--json"}, sim.out);
+    expect_core_contract(a);
+    expect_coefficients(a, {0.5, 6, -4, 2, 0.3}, kTight, "analyze -");
+    EXPECT_NEAR(a.value("lambda", 0.0), 0.92, kTight);
+}
+
+TEST_F(Analyze, LambdaAbsentWithoutHkRatio) {
+    const RunResult sim = bn({"simulate", "--coefficients", "0.5,6,-4,2,0.3", "--lambda", "0.92", "--step", "15",
+                              "--no-hk", "-o", "swing.csv"});
+    ASSERT_EQ(sim.exit_code, 0) << sim.describe();
+    EXPECT_EQ(read_file("swing.csv").rfind("compass_course,deviation\n", 0), 0u);
+    const json a = bn_json({"analyze", "swing.csv", "--json"});
+    expect_core_contract(a);
+    expect_coefficients(a, {0.5, 6, -4, 2, 0.3}, kTight, "analyze");
+    EXPECT_FALSE(a.contains("lambda")) << a.dump();
+    EXPECT_FALSE(a.contains("lambda_mean")) << a.dump();
+    EXPECT_TRUE(a.contains("classical"));
+}
+
+TEST_F(Analyze, ClassicalOnlyWithTheEightCourses) {
+    struct Case {
+        std::vector<std::string> courses;
+        bool classical;
+    };
+    const std::vector<Case> cases = {
+        {{"--step", "10"}, false},                                   // 10° steps miss 045, 135, ...
+        {{"--courses", "0,45,90,135,180,225,270,300"}, false},       // 315 missing
+        {{"--courses", "0,90,180,270,30,120,210,300"}, false},       // cardinal only
+        {{"--step", "45"}, true},
+        {{"--courses", "0,45,90,135,180,225,270,315,10,200"}, true},  // extra courses do no harm
+    };
+    for (const auto& c : cases) {
+        SCOPED_TRACE(c.courses.back());
+        std::vector<std::string> sim = {"simulate", "--coefficients", "-1.5,3,2.5,-1,0.7", "--lambda", "1.05"};
+        sim.insert(sim.end(), c.courses.begin(), c.courses.end());
+        const RunResult s = bn(sim);
+        ASSERT_EQ(s.exit_code, 0) << s.describe();
+        const json a = bn_json({"analyze", "-", "--json"}, s.out);
+        expect_core_contract(a);
+        expect_coefficients(a, {-1.5, 3, 2.5, -1, 0.7}, kTight, "analyze");
+        EXPECT_NEAR(a.value("lambda", 0.0), 1.05, kTight);
+        EXPECT_EQ(a.contains("classical"), c.classical) << a.dump();
+        if (c.classical) abcde(field(a, "classical"), "classical");
+    }
+}
+
+TEST_F(Analyze, ExampleShipTruthMatchesAnalysis) {
+    const std::string ship = (examples_dir() / "ship.json").string();
+    const json truth = bn_json({"simulate", "--ship", ship, "--json"});
+    ASSERT_TRUE(truth.is_object() && truth.contains("coefficients") && truth.contains("lambda")) << truth.dump();
+    const auto t = abcde(field(truth, "coefficients"), "simulate --json coefficients");
+    const double lambda = field(truth, "lambda").get<double>();
+    EXPECT_NEAR(lambda, 1.0 + 0.5 * (-0.055 - 0.095), 1e-15) << "λ = 1 + (a + e)/2 of examples/ship.json";
+
+    for (const std::vector<std::string>& extra : std::vector<std::vector<std::string>>{
+             {}, {"--step", "15"}, {"--step", "10", "--magnetic"}}) {
+        std::vector<std::string> sim = {"simulate", "--ship", ship};
+        sim.insert(sim.end(), extra.begin(), extra.end());
+        const RunResult s = bn(sim);
+        ASSERT_EQ(s.exit_code, 0) << s.describe();
+        const json a = bn_json({"analyze", "-", "--json"}, s.out);
+        expect_core_contract(a);
+        expect_coefficients(a, t, kTight, "analyze of simulate --ship");
+        EXPECT_NEAR(a.value("lambda", 0.0), lambda, kTight);
+    }
+
+    // The --json observations are the CSV's observations.
+    const RunResult csv = bn({"simulate", "--ship", ship});
+    ASSERT_TRUE(field(truth, "observations").is_array());
+    EXPECT_EQ(field(truth, "observations").size() + 1, count_lines(csv.out));
+}
+
+TEST_F(Analyze, OtherShipsRecovered) {
+    struct Ship {
+        std::string coefficients;  // passed as --coefficients=…
+        double lambda;
+        std::vector<double> truth;
+    };
+    const std::vector<Ship> ships = {
+        {"-2,-5,3,-1.5,0.8", 1.1, {-2, -5, 3, -1.5, 0.8}},
+        {"0,0,0,0,0", 1.0, {0, 0, 0, 0, 0}},
+        {"1.5W,10E,8W,3,-2", 0.8, {-1.5, 10, -8, 3, -2}},
+        {"0.25,-0.5,0.75,-1,1.25", 0.97, {0.25, -0.5, 0.75, -1, 1.25}},
+    };
+    for (const auto& s : ships) {
+        SCOPED_TRACE(s.coefficients);
+        const RunResult sim = bn({"simulate", "--coefficients=" + s.coefficients, "--lambda", fixed(s.lambda),
+                                  "--step", "15"});
+        ASSERT_EQ(sim.exit_code, 0) << sim.describe();
+        const json a = bn_json({"analyze", "-", "--json"}, sim.out);
+        expect_core_contract(a);
+        expect_coefficients(a, s.truth, kTight, "analyze");
+        EXPECT_NEAR(a.value("lambda", 0.0), s.lambda, kTight);
+    }
+}
+
+TEST_F(Analyze, ExampleSwingClassicalFormulasByHand) {
+    const json a = bn_json({"analyze", (examples_dir() / "swing.csv").string(), "--json"});
+    expect_core_contract(a);
+    // examples/swing.csv, N NE E SE S SW W NW: 0.4W 1.5E 0.8E 0.7E 1.7E 1.6E 0.9W 2.7W.
+    const double d[8] = {-0.4, 1.5, 0.8, 0.7, 1.7, 1.6, -0.9, -2.7};
+    const double A = (d[0] + d[1] + d[2] + d[3] + d[4] + d[5] + d[6] + d[7]) / 8;
+    const double B = (d[2] - d[6]) / 2, C = (d[0] - d[4]) / 2;
+    const double D = (d[1] + d[5] - d[3] - d[7]) / 4, E = (d[0] + d[4] - d[2] - d[6]) / 4;
+    ASSERT_TRUE(a.contains("classical"));
+    const auto cl = abcde(field(a, "classical"), "classical");
+    EXPECT_NEAR(cl[0], A, 1e-12);
+    EXPECT_NEAR(cl[1], B, 1e-12);
+    EXPECT_NEAR(cl[2], C, 1e-12);
+    EXPECT_NEAR(cl[3], D, 1e-12);
+    EXPECT_NEAR(cl[4], E, 1e-12);
+    // The seed's λ: the plain mean of the 8 H_k/H.
+    ASSERT_TRUE(a.contains("lambda_mean"));
+    EXPECT_NEAR(field(a, "lambda_mean").get<double>(),
+                (0.955 + 0.942 + 0.923 + 0.937 + 0.926 + 0.886 + 0.885 + 0.918) / 8, 1e-12);
+    ASSERT_TRUE(a.contains("lambda"));
+    EXPECT_NEAR(field(a, "lambda").get<double>(), field(a, "lambda_mean").get<double>(), 0.01);
+    // residual_rms is the RMS of the residuals listed.
+    ASSERT_TRUE(a.contains("residuals") && field(a, "residuals").is_array() && field(a, "residuals").size() == 8);
+    double ss = 0;
+    for (const auto& r : field(a, "residuals")) ss += field(r, "residual").get<double>() * field(r, "residual").get<double>();
+    EXPECT_NEAR(field(a, "residual_rms").get<double>(), std::sqrt(ss / 8), 1e-12);
+    // An observed swing has scatter: the exact fit is close to, but not on, the observations.
+    EXPECT_GT(field(a, "residual_rms").get<double>(), 0.01);
+    EXPECT_LT(field(a, "residual_rms").get<double>(), 0.5);
+}
+
+TEST_F(Analyze, NoisySwingWithinItsStandardErrors) {
+    const std::vector<std::string> sim = {"simulate",          "--coefficients", "0.5,6,-4,2,0.3", "--lambda",
+                                          "0.92",              "--step",         "10",             "--noise-deviation",
+                                          "0.3",               "--noise-hk",     "0.005",          "--seed",
+                                          "7"};
+    const RunResult s1 = bn(sim), s2 = bn(sim);
+    ASSERT_EQ(s1.exit_code, 0) << s1.describe();
+    EXPECT_EQ(s1.out, s2.out) << "the same seed gives the same swing";
+    const json a = bn_json({"analyze", "-", "--json"}, s1.out);
+    expect_core_contract(a);
+    const auto c = abcde(field(a, "coefficients"), "coefficients");
+    const auto se = abcde(field(a, "std_errors"), "std_errors");
+    const std::vector<double> truth = {0.5, 6, -4, 2, 0.3};
+    for (std::size_t i = 0; i < 5; ++i) {
+        EXPECT_GT(se[i], 0.01) << "ABCDE"[i];
+        EXPECT_LT(se[i], 0.3) << "ABCDE"[i];
+        EXPECT_LT(std::fabs(c[i] - truth[i]), 5 * se[i]) << "ABCDE"[i];
+    }
+    EXPECT_GT(field(a, "residual_rms").get<double>(), 0.15);
+    EXPECT_LT(field(a, "residual_rms").get<double>(), 0.5);
+    EXPECT_NEAR(a.value("lambda", 0.0), 0.92, 0.01);
+}
+
+}  // namespace
+}  // namespace binnacle::clitest
