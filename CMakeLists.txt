@@ -38,6 +38,11 @@ add_library(binnacle
   src/analysis.cpp
   src/table.cpp
   src/conversion.cpp
+  src/single_course.cpp
+  src/directive_force.cpp
+  src/accuracy.cpp
+  src/svg_plot.cpp
+  src/study.cpp
   src/swing_csv.cpp
 )
 target_include_directories(binnacle PUBLIC
@@ -49,6 +54,10 @@ add_executable(binnacle_cli
   apps/binnacle/main.cpp
   apps/binnacle/cli_common.cpp
   apps/binnacle/report.cpp
+  apps/binnacle/single_course_inputs.cpp
+  apps/binnacle/cmd_actualize.cpp
+  apps/binnacle/cmd_accuracy.cpp
+  apps/binnacle/cmd_study.cpp
   apps/binnacle/cmd_simulate.cpp
   apps/binnacle/cmd_analyze.cpp
   apps/binnacle/cmd_table.cpp

@@ -10,5 +10,8 @@ Runner add_simulate(CLI::App& app);
 Runner add_analyze(CLI::App& app);
 Runner add_table(CLI::App& app);
 Runner add_convert(CLI::App& app);
+Runner add_actualize(CLI::App& app);
+Runner add_accuracy(CLI::App& app);
+Runner add_study(CLI::App& app);
 
 }  // namespace binnacle::cli

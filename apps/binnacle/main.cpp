@@ -18,7 +18,8 @@ int main(int argc, char** argv) {
              "  binnacle convert --coefficients 0.3,-4.2,2.9,1.1,-0.2 --magnetic 090 --variation 3W\n"
              "  binnacle simulate --ship examples/ship.json --step 45 -o swing.csv\n"
              "Run 'binnacle COMMAND --help' for each command. Exit status: 0 ok, 1 failure, 2 bad input.");
-    Runner sim = add_simulate(app), ana = add_analyze(app), tab = add_table(app), con = add_convert(app);
+    Runner sim = add_simulate(app), ana = add_analyze(app), tab = add_table(app), con = add_convert(app),
+           act = add_actualize(app), acc = add_accuracy(app), stu = add_study(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -38,6 +39,9 @@ int main(int argc, char** argv) {
             if (name == "analyze") return ana();
             if (name == "table") return tab();
             if (name == "convert") return con();
+            if (name == "actualize") return act();
+            if (name == "accuracy") return acc();
+            if (name == "study") return stu();
         }
         return exit_failure;
     } catch (const binnacle::InputError& e) {

@@ -233,7 +233,9 @@ RunResult CliTest::bn(const std::vector<std::string>& args, const std::optional<
     EXPECT_LT(r.exit_code, 128) << r.describe();
     EXPECT_EQ(r.err.find("Sanitizer"), std::string::npos) << r.describe();
     EXPECT_EQ(r.err.find("runtime error:"), std::string::npos) << r.describe();
-    if (r.exited && r.exit_code == 0) EXPECT_FALSE(contains_nan_or_inf(r.out)) << "nan/inf in output: " << r.describe();
+    if (r.exited && r.exit_code == 0) {
+        EXPECT_FALSE(contains_nan_or_inf(r.out)) << "nan/inf in output: " << r.describe();
+    }
     return r;
 }
 

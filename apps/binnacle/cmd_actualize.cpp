@@ -1,0 +1,226 @@
+// binnacle actualize: the single-course method -- B, C, ΔB, ΔC, corrector guidance, target reading, accuracy.
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+#include <fmt/format.h>
+
+#include "binnacle/angle.hpp"
+#include "binnacle/version.hpp"
+#include "commands.hpp"
+#include "single_course_inputs.hpp"
+
+namespace binnacle::cli {
+
+namespace {
+struct ActualizeOptions {
+    std::string course, deviation;
+    CompassTableOptions table;
+    HkOptions hk;
+    std::optional<double> m_delta, m_hk, m_h, m_lambda;
+    bool table_errors = false;
+    std::optional<double> earth_H;
+    bool alongside = false, ade_changed = false;
+    std::string adjustment_date, date;
+    double max_age_years = 5;
+    long long monte_carlo = 0;
+    std::uint64_t seed = 1;
+    bool json = false;
+    std::string output;
+};
+
+using json = nlohmann::ordered_json;
+
+json check_json(const HeadingCheck& h) {
+    return {{"compass_reading", h.compass_reading_deg}, {"deviation", h.deviation_deg}, {"hk_ratio", h.hk_ratio}};
+}
+
+std::string check_text(const HeadingCheck& h) {
+    return fmt::format("compass reads {} (deviation {}), deflector H_k/H {:.4f}",
+                       format_course(Course::from_degrees(h.compass_reading_deg)),
+                       format_correction(Correction::from_degrees(h.deviation_deg), 2), h.hk_ratio);
+}
+}  // namespace
+
+Runner add_actualize(CLI::App& app) {
+    auto o = std::make_shared<ActualizeOptions>();
+    CLI::App* cmd = app.add_subcommand(
+        "actualize", "the single-course method: restore B and C on one course (deviation + directive force)");
+    cmd->add_option("--course", o->course, "the compass course KK steered, e.g. 045 or 45.5")->required();
+    cmd->add_option("--deviation", o->deviation,
+                    "the deviation found on it by navigational means, e.g. 2.5E, 1W, -1.5")
+        ->required();
+    o->table.add_to(*cmd, true);
+    o->hk.add_to(*cmd);
+    cmd->add_option("--m-delta", o->m_delta, "standard error of the deviation, degrees (e.g. 0.5)")
+        ->check(CLI::Range(0.0, 30.0));
+    cmd->add_option("--m-hk", o->m_hk, "relative standard error of H_k (e.g. 0.01 for 1 %)")->check(CLI::Range(0.0, 0.5));
+    cmd->add_option("--m-h", o->m_h, "relative standard error of H ashore")->check(CLI::Range(0.0, 0.5));
+    cmd->add_option("--m-lambda", o->m_lambda, "relative standard error of λ")->check(CLI::Range(0.0, 0.5));
+    cmd->add_flag("--table-errors", o->table_errors, "with --record: add the swing's standard errors of A, D, E");
+    cmd->add_option("--earth-h", o->earth_H, "the Earth's H here, nT: corrector changes also in nT")
+        ->check(CLI::PositiveNumber);
+    cmd->add_flag("--alongside", o->alongside, "observed alongside a berth (the method is not to be trusted there)");
+    cmd->add_flag("--ade-changed", o->ade_changed, "major repair, new engine, iron cargo since the full adjustment");
+    cmd->add_option("--adjustment-date", o->adjustment_date, "date of the full adjustment, YYYY-MM-DD");
+    cmd->add_option("--date", o->date, "date of this observation, YYYY-MM-DD (default today)");
+    cmd->add_option("--max-age-years", o->max_age_years, "warn when the full adjustment is older (default 5)")
+        ->check(CLI::Range(0.0, 100.0));
+    cmd->add_option("--monte-carlo", o->monte_carlo, "also propagate the errors by N Monte Carlo trials")
+        ->check(CLI::Range(0LL, 1'000'000'000LL));
+    cmd->add_option("--seed", o->seed, "Monte Carlo seed (default 1)");
+    cmd->add_flag("--json", o->json, "print one JSON object");
+    cmd->add_option("-o,--output", o->output, "write to this file (atomically) instead of standard output");
+    describe(*cmd,
+             "  binnacle actualize --course 045 --deviation 2.9E --hk-ratio 0.951 --lambda 0.922 \\\n"
+             "      --coefficients 0.29,1.02,-1.13,1.28,0.35 --m-delta 0.5 --m-hk 0.01 --m-h 0.01 --m-lambda 0.01\n"
+             "  binnacle analyze examples/swing.csv --json > table.json\n"
+             "  binnacle actualize --record table.json --course 045 --deviation 2.9E \\\n"
+             "      --deflector-ashore 96.0,96.2 --deflector-aboard 91.3,91.5 --m-deflector 0.2 --json\n"
+             "  binnacle actualize --record table.json --course 300 --deviation 1W \\\n"
+             "      --period-ashore 12.10,12.14,12.08 --period-aboard 12.61,12.55,12.60 --m-period 0.05\n");
+    return [o]() {
+        SingleCourseObservation obs;
+        try {
+            obs.compass_course_deg = Course::parse(o->course).degrees();
+        } catch (const InputError& e) {
+            throw e.with_context("--course", 0, "");
+        }
+        try {
+            obs.deviation_deg = Correction::parse(o->deviation).degrees();
+        } catch (const InputError& e) {
+            throw e.with_context("--deviation", 0, "");
+        }
+        std::optional<Coefficients> table_se;
+        const CompassTable table = o->table.load(true, o->table_errors ? &table_se : nullptr);
+        const DirectiveForceRatio hk = o->hk.load(o->m_hk.value_or(0.0), o->m_h.value_or(0.0));
+        obs.hk_ratio = hk.ratio;
+        const SingleCourseSolution s = actualize(table, obs);
+
+        ActualizeContext ctx;
+        ctx.alongside = o->alongside;
+        ctx.ade_changed = o->ade_changed;
+        ctx.max_age_years = o->max_age_years;
+        if (!o->adjustment_date.empty()) {
+            const long adj = days_from_date(o->adjustment_date, "--adjustment-date");
+            const long now = o->date.empty() ? today_days() : days_from_date(o->date, "--date");
+            if (adj > now) throw InputError("the full adjustment cannot be after this observation", "--adjustment-date");
+            ctx.adjustment_age_years = static_cast<double>(now - adj) / 365.2425;
+        }
+        auto warnings = actualize_warnings(s, obs, ctx);
+        if (o->adjustment_date.empty())
+            warnings.push_back("the date of the full adjustment is not given (--adjustment-date): A, D, E and λ may "
+                               "be stale; the seed prolongs a table for 4–5 years at most.");
+
+        const std::optional<double> H = o->earth_H ? o->earth_H : (o->hk.h_nt ? o->hk.h_nt : std::nullopt);
+        const auto moves = corrector_guidance(s, table, H);
+
+        const bool have_errors = o->m_delta || o->m_hk || o->m_h || o->m_lambda || hk.m_ratio_rel() > 0 || table_se;
+        ActualizeErrors err;
+        err.m_delta_deg = o->m_delta.value_or(0.0);
+        err.m_hk = hk.m_hk_rel;
+        err.m_h = hk.m_h_rel;
+        err.m_lambda = o->m_lambda.value_or(0.0);
+        if (table_se) err.m_table = *table_se;
+        std::optional<CourseAccuracy> acc;
+        std::optional<MonteCarloResult> mc;
+        if (have_errors) {
+            acc = accuracy_for(table, obs, err);
+            if (o->monte_carlo > 1) {
+                const bool tty = ::isatty(STDERR_FILENO);
+                mc = monte_carlo(table, obs, err, o->monte_carlo, o->seed, 0, [tty](double f) {
+                    if (tty) std::fprintf(stderr, "\rMonte Carlo %5.1f %%", 100.0 * f);
+                });
+                if (tty) std::fprintf(stderr, "\r%30s\r", "");
+            }
+        }
+
+        const CoefficientsDeg tab = to_degrees(table.coefficients);
+        const double B = rad_to_deg(s.B), C = rad_to_deg(s.C);
+        const double Bs = rad_to_deg(s.B_simplified), Cs = rad_to_deg(s.C_simplified);
+        if (o->json) {
+            json j;
+            j["software"] = {{"name", "binnacle"}, {"version", version_string}};
+            j["compass_course"] = obs.compass_course_deg;
+            j["deviation"] = obs.deviation_deg;
+            j["hk_ratio"] = {{"value", hk.ratio}, {"method", hk.method}, {"detail", hk.detail},
+                             {"m_hk", hk.m_hk_rel}, {"m_h", hk.m_h_rel}};
+            j["lambda"] = table.lambda;
+            j["table"] = to_json(tab);
+            j["B"] = B;
+            j["C"] = C;
+            j["dB"] = rad_to_deg(s.dB);
+            j["dC"] = rad_to_deg(s.dC);
+            j["B_simplified"] = Bs;
+            j["C_simplified"] = Cs;
+            j["simplified_difference"] = std::max(std::fabs(B - Bs), std::fabs(C - Cs));
+            j["delta1"] = s.delta1;
+            j["delta2"] = s.delta2;
+            j["magnetic_course"] = s.magnetic_course_deg;
+            j["target_reading"] = s.target.compass_reading_deg;
+            j["target_deviation"] = s.target.deviation_deg;
+            j["target_hk_ratio"] = s.target.hk_ratio;
+            j["after_B"] = check_json(s.after_B);
+            j["target"] = check_json(s.target);
+            json mv = json::array();
+            for (const auto& m : moves) {
+                json x = {{"coefficient", std::string(1, m.coefficient)}, {"corrector", m.corrector},
+                          {"change", m.change_deg}, {"red_ends", m.red_ends}, {"text", m.text}};
+                if (m.change_nT) x["change_nT"] = *m.change_nT;
+                mv.push_back(x);
+            }
+            j["correctors"] = mv;
+            if (acc) {
+                j["m_dB"] = acc->m_dB;
+                j["m_dC"] = acc->m_dC;
+                j["m_dB_eq16"] = acc->m_dB_eq16;
+                j["m_dC_eq16"] = acc->m_dC_eq16;
+                j["m_dB_eq17"] = acc->m_dB_eq17;
+                j["m_dC_eq17"] = acc->m_dC_eq17;
+            }
+            if (mc) j["monte_carlo"] = {{"trials", mc->trials}, {"sd_B", mc->sd_B_deg}, {"sd_C", mc->sd_C_deg},
+                                        {"mean_B", mc->mean_B_deg}, {"mean_C", mc->mean_C_deg}};
+            j["warnings"] = warnings;
+            write_output(o->output, j.dump(2) + "\n");
+            return exit_ok;
+        }
+        std::string t;
+        t += fmt::format("Single-course actualization on compass course {}: deviation {}, H_k/H {:.4f} ({})\n",
+                         format_course(Course::from_degrees(obs.compass_course_deg)),
+                         format_correction(Correction::from_degrees(obs.deviation_deg), 2), hk.ratio, hk.detail);
+        t += fmt::format("Table kept from the full adjustment: A {}\u00b0, D {}\u00b0, E {}\u00b0, lambda {:.4f}; "
+                         "B_T {}\u00b0, C_T {}\u00b0\n\n",
+                         format_number(tab.A, 2, true), format_number(tab.D, 2, true), format_number(tab.E, 2, true),
+                         table.lambda, format_number(tab.B, 2, true), format_number(tab.C, 2, true));
+        t += fmt::format("      {:>10}  {:>12}  {:>8}  {:>12}\n", "now", "small-angle", "table", "correction");
+        t += fmt::format("  B   {:>9}\u00b0  {:>11}\u00b0  {:>7}\u00b0  dB {:>8}\u00b0\n", format_number(B, 2, true),
+                         format_number(Bs, 2, true), format_number(tab.B, 2, true), format_number(rad_to_deg(s.dB), 2, true));
+        t += fmt::format("  C   {:>9}\u00b0  {:>11}\u00b0  {:>7}\u00b0  dC {:>8}\u00b0\n\n", format_number(C, 2, true),
+                         format_number(Cs, 2, true), format_number(tab.C, 2, true), format_number(rad_to_deg(s.dC), 2, true));
+        t += fmt::format("Hold the heading (magnetic course {}) and move the correctors:\n",
+                         format_course(Course::from_degrees(s.magnetic_course_deg)));
+        t += "  1. " + moves[0].text + "\n     When done: " + check_text(s.after_B) + ".\n";
+        t += "  2. " + moves[1].text + "\n     When done: " + check_text(s.target) + ".\n";
+        t += fmt::format("\nTarget reading: the compass should read {} on this heading (now {}); H_k/H {:.4f}.\n",
+                         format_course(Course::from_degrees(s.target.compass_reading_deg)),
+                         format_course(Course::from_degrees(obs.compass_course_deg)), s.target.hk_ratio);
+        t += "Then the old deviation table is valid again.\n";
+        if (acc) {
+            t += fmt::format("\nAccuracy (m_delta {:g}\u00b0, m_Hk {:g} %, m_H {:g} %, m_lambda {:g} %{}): m_dB {:.2f}\u00b0, "
+                             "m_dC {:.2f}\u00b0 (seed's eq. 16: {:.2f}\u00b0, {:.2f}\u00b0; eq. 17: {:.2f}\u00b0, {:.2f}\u00b0)\n",
+                             err.m_delta_deg, 100 * err.m_hk, 100 * err.m_h, 100 * err.m_lambda,
+                             table_se ? ", table's A, D, E errors" : "", acc->m_dB, acc->m_dC, acc->m_dB_eq16,
+                             acc->m_dC_eq16, acc->m_dB_eq17, acc->m_dC_eq17);
+            if (mc)
+                t += fmt::format("Monte Carlo, {} trials through the exact solution: sd(B) {:.3f}\u00b0, sd(C) {:.3f}\u00b0\n",
+                                 mc->trials, mc->sd_B_deg, mc->sd_C_deg);
+        }
+        for (const auto& w : warnings) t += "warning: " + w + "\n";
+        write_output(o->output, t);
+        return exit_ok;
+    };
+}
+
+}  // namespace binnacle::cli

@@ -1,0 +1,126 @@
+#include "single_course_inputs.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "binnacle/error.hpp"
+
+namespace binnacle::cli {
+
+void CompassTableOptions::add_to(CLI::App& cmd, bool required) {
+    auto* c = cmd.add_option("--coefficients", coefficients,
+                             std::string("the table's coefficients A,B,C,D,E in degrees, as `analyze` prints them "
+                                         "(its B and C are B_T and C_T)") +
+                                 (required ? "" : "; default: an ideal compass, all 0"));
+    cmd.add_option("--lambda", lambda, "the shielding factor λ of the last full adjustment");
+    cmd.add_option("--record", record,
+                   "instead of --coefficients/--lambda: the JSON that `binnacle analyze --json` wrote")
+        ->excludes(c);
+}
+
+CompassTable CompassTableOptions::load(bool required, std::optional<Coefficients>* std_errors) const {
+    CompassTable t;
+    if (!record.empty()) {
+        const std::string text = read_input(record);
+        const AnalysisRecord r = read_analysis_json(text, display_name(record));
+        t.coefficients = from_degrees(r.coefficients);
+        if (lambda) t.lambda = *lambda;
+        else if (r.lambda) t.lambda = *r.lambda;
+        else
+            throw InputError("no λ in the record (the swing had no hk_ratio column): give --lambda", display_name(record),
+                             0, "lambda");
+        if (std_errors) {
+            nlohmann::json j = nlohmann::json::parse(text);
+            if (j.contains("std_errors") && j["std_errors"].is_object()) {
+                CoefficientsDeg se;
+                auto get = [&](const char* k) {
+                    const auto& v = j["std_errors"][k];
+                    return v.is_number() ? v.get<double>() : 0.0;
+                };
+                se = {get("A"), get("B"), get("C"), get("D"), get("E")};
+                *std_errors = from_degrees(se);
+            }
+        }
+    } else if (!coefficients.empty()) {
+        t.coefficients = from_degrees(parse_coefficient_list(coefficients, "--coefficients"));
+        if (!lambda) {
+            if (required)
+                throw InputError("λ is unknown: give --lambda (from the last full adjustment) or --record", "--lambda");
+            t.lambda = 1.0;
+        } else {
+            t.lambda = *lambda;
+        }
+    } else if (required) {
+        throw InputError("no table: give --coefficients A,B,C,D,E with --lambda, or --record FILE.json",
+                         "--coefficients");
+    } else if (lambda) {
+        t.lambda = *lambda;
+    }
+    if (!std::isfinite(t.lambda) || t.lambda <= 0.0 || t.lambda > 3.0)
+        throw InputError(fmt::format("λ must be a positive shielding factor (usually 0.7–1.0; got {})", t.lambda),
+                         "--lambda");
+    return t;
+}
+
+void HkOptions::add_to(CLI::App& cmd) {
+    auto* r = cmd.add_option("--hk-ratio", ratio, "H_k/H measured: the directive force at the compass over H ashore");
+    auto* da = cmd.add_option("--deflector-ashore", deflector_ashore,
+                              "deflector readings ashore (comma-separated; scale proportional to the force)")
+                   ->delimiter(',');
+    auto* db = cmd.add_option("--deflector-aboard", deflector_aboard, "deflector readings aboard, same deflector")
+                   ->delimiter(',');
+    cmd.add_option("--m-deflector", m_deflector, "standard error of one deflector reading (scale units)")
+        ->check(CLI::NonNegativeNumber);
+    auto* pa = cmd.add_option("--period-ashore", period_ashore, "periods of oscillation of the card ashore, s")
+                   ->delimiter(',');
+    auto* pb = cmd.add_option("--period-aboard", period_aboard, "periods of oscillation aboard, s")->delimiter(',');
+    cmd.add_option("--m-period", m_period, "standard error of one timed period, s")->check(CLI::NonNegativeNumber);
+    auto* hk = cmd.add_option("--hk-nt", hk_nt, "horizontal intensity at the compass from a magnetometer, nT");
+    auto* h = cmd.add_option("--h-nt", h_nt, "horizontal intensity H ashore, nT (magnetometer or model)");
+    cmd.add_option("--m-hk-nt", m_hk_nt, "standard error of --hk-nt, nT")->check(CLI::NonNegativeNumber);
+    cmd.add_option("--m-h-nt", m_h_nt, "standard error of --h-nt, nT")->check(CLI::NonNegativeNumber);
+    da->needs(db);
+    db->needs(da);
+    pa->needs(pb);
+    pb->needs(pa);
+    hk->needs(h);
+    r->excludes(da)->excludes(db)->excludes(pa)->excludes(pb)->excludes(hk);
+    da->excludes(pa)->excludes(pb)->excludes(hk);
+    db->excludes(pa)->excludes(pb)->excludes(hk);
+    pa->excludes(hk);
+    pb->excludes(hk);
+}
+
+DirectiveForceRatio HkOptions::load(double m_hk, double m_h) const {
+    try {
+        if (ratio) return ratio_from_value(*ratio, m_hk, m_h);
+        if (!deflector_ashore.empty()) return ratio_from_deflector(deflector_ashore, deflector_aboard, m_deflector);
+        if (!period_ashore.empty()) return ratio_from_periods(period_ashore, period_aboard, m_period);
+        if (hk_nt) return ratio_from_intensities(*hk_nt, *h_nt, m_hk_nt, m_h_nt);
+    } catch (const InputError& e) {
+        throw InputError(e.reason(), "--" + (e.field().empty() ? std::string("hk-ratio") : e.field()));
+    }
+    throw InputError("no directive force: give --hk-ratio, --deflector-ashore/--deflector-aboard, "
+                     "--period-ashore/--period-aboard, or --hk-nt/--h-nt",
+                     "--hk-ratio");
+}
+
+long days_from_date(const std::string& text, const std::string& option) {
+    int y = 0;
+    unsigned m = 0, d = 0;
+    char tail = 0;
+    if (text.size() != 10 || std::sscanf(text.c_str(), "%4d-%2u-%2u%c", &y, &m, &d, &tail) != 3)
+        throw InputError(fmt::format("\"{}\" is not a date (expected YYYY-MM-DD)", text), option);
+    const std::chrono::year_month_day ymd{std::chrono::year{y}, std::chrono::month{m}, std::chrono::day{d}};
+    if (!ymd.ok() || y < 1900 || y > 2200)
+        throw InputError(fmt::format("\"{}\" is not a valid calendar date", text), option);
+    return std::chrono::sys_days{ymd}.time_since_epoch().count();
+}
+
+long today_days() {
+    return std::chrono::floor<std::chrono::days>(std::chrono::system_clock::now()).time_since_epoch().count();
+}
+
+}  // namespace binnacle::cli

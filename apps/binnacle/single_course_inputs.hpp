@@ -1,0 +1,44 @@
+// CLI pieces shared by `actualize` and `accuracy`: the table state (coefficients and λ), the H_k/H forms.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "binnacle/accuracy.hpp"
+#include "binnacle/directive_force.hpp"
+#include "binnacle/single_course.hpp"
+#include "cli_common.hpp"
+
+namespace binnacle::cli {
+
+/// --coefficients/--lambda or --record FILE.json (the output of `binnacle analyze --json`).
+struct CompassTableOptions {
+    std::string coefficients;
+    std::optional<double> lambda;
+    std::string record;
+    void add_to(CLI::App& cmd, bool required);
+    /// The table; `required` false returns the ideal compass (all coefficients 0, λ = 1) when nothing is given.
+    /// `lambda_from_mean` is set when λ came from the record's lambda_mean.
+    CompassTable load(bool required, std::optional<Coefficients>* std_errors = nullptr) const;
+};
+
+/// The four H_k/H forms with their uncertainty options.
+struct HkOptions {
+    std::optional<double> ratio;
+    std::vector<double> deflector_ashore, deflector_aboard;
+    double m_deflector = 0;
+    std::vector<double> period_ashore, period_aboard;
+    double m_period = 0;
+    std::optional<double> hk_nt, h_nt;
+    double m_hk_nt = 0, m_h_nt = 0;
+    void add_to(CLI::App& cmd);
+    /// The ratio and its errors; `m_hk`/`m_h` (relative) apply to the plain ratio form.
+    DirectiveForceRatio load(double m_hk, double m_h) const;
+};
+
+/// Parses a date YYYY-MM-DD into days since 1970-01-01; throws InputError naming the option.
+long days_from_date(const std::string& text, const std::string& option);
+long today_days();
+
+}  // namespace binnacle::cli
