@@ -56,7 +56,7 @@ DirectiveForceRatio ratio_from_value(double ratio, double m_hk_rel, double m_h_r
     r.m_hk_rel = m_hk_rel;
     r.m_h_rel = m_h_rel;
     r.method = "ratio";
-    r.detail = fmt::format("H_k/H = {:g}", ratio);
+    r.detail = "given as a ratio";
     return r;
 }
 

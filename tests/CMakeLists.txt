@@ -3,7 +3,16 @@ include(GoogleTest)
 
 # Unit and property tests of the library, refereed by the Poisson simulator.
 add_executable(binnacle_tests
-  test_main_placeholder.cpp
+  test_angle.cpp
+  test_simulator.cpp
+  test_model.cpp
+  test_errata.cpp
+  test_analysis.cpp
+  test_analysis_montecarlo.cpp
+  test_table.cpp
+  test_conversion.cpp
+  test_coefficients.cpp
+  test_swing_csv.cpp
 )
 target_link_libraries(binnacle_tests PRIVATE binnacle GTest::gtest GTest::gtest_main binnacle_warnings)
 gtest_discover_tests(binnacle_tests DISCOVERY_TIMEOUT 60)

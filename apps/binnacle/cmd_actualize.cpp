@@ -208,7 +208,7 @@ Runner add_actualize(CLI::App& app) {
                          format_course(Course::from_degrees(obs.compass_course_deg)), s.target.hk_ratio);
         t += "Then the old deviation table is valid again.\n";
         if (acc) {
-            t += fmt::format("\nAccuracy (m_delta {:g}\u00b0, m_Hk {:g} %, m_H {:g} %, m_lambda {:g} %{}): m_dB {:.2f}\u00b0, "
+            t += fmt::format("\nAccuracy (m_delta {:.2f}\u00b0, m_Hk {:.2f} %, m_H {:.2f} %, m_lambda {:.2f} %{}): m_dB {:.2f}\u00b0, "
                              "m_dC {:.2f}\u00b0 (seed's eq. 16: {:.2f}\u00b0, {:.2f}\u00b0; eq. 17: {:.2f}\u00b0, {:.2f}\u00b0)\n",
                              err.m_delta_deg, 100 * err.m_hk, 100 * err.m_h, 100 * err.m_lambda,
                              table_se ? ", table's A, D, E errors" : "", acc->m_dB, acc->m_dC, acc->m_dB_eq16,
