@@ -143,8 +143,9 @@ std::vector<std::string> actualize_warnings(const SingleCourseSolution& s, const
                     "C directly; prefer the least-squares λ.");
     const double diff = std::max(std::fabs(rad_to_deg(s.B - s.B_simplified)), std::fabs(rad_to_deg(s.C - s.C_simplified)));
     if (diff > ctx.small_angle_limit_deg)
-        w.push_back(fmt::format("the small-angle formulas (11)–(12) differ from the exact solution by {:.2f}° "
-                                "(δ = {:.1f}°): they fail at this size of deviation; the exact solution is the answer.",
+        w.push_back(fmt::format("the small-angle formulas (11)–(12) differ from the exact solution by {:.2f}° here "
+                                "(δ = {:.1f}°): the terms they neglect (δ², δ·D, δ·E) matter at this precision; the "
+                                "exact solution is the answer.",
                                 diff, obs.deviation_deg));
     const double big = std::max(std::fabs(rad_to_deg(s.dB)), std::fabs(rad_to_deg(s.dC)));
     if (big > 5.0)

@@ -19,3 +19,6 @@ gtest_discover_tests(binnacle_tests DISCOVERY_TIMEOUT 60)
 
 # End-to-end tests of the binnacle CLI (contracts, exit codes, hostile input).
 add_subdirectory(cli)
+
+# The single-course method (actualize, accuracy, study), refereed by the simulator.
+add_subdirectory(single_course)

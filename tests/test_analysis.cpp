@@ -442,12 +442,41 @@ TEST(AnalysisOutliers, AThreeDegreeBlunderIsFlaggedAndNothingElse) {
         }
         EXPECT_GT(*an.residuals[bad].studentized, 3.0);
         EXPECT_TRUE(any_warning_contains(an, "1 observation beyond"));
-        // Without the blunder nothing is flagged.
-        swing[bad].deviation_deg -= 3.0;
-        const auto clean = analyze_swing(swing);
-        for (const auto& r : clean.residuals) EXPECT_FALSE(r.flagged);
-        EXPECT_FALSE(any_warning_contains(clean, "beyond"));
     }
+}
+
+/// P(|T| > t) for Student's t with 6 degrees of freedom, in closed form (even ν):
+/// 1 − sin θ (1 + cos²θ/2 + 3cos⁴θ/8), θ = atan(t/√6).
+double student6_tail(double t) {
+    const double th = std::atan(t / std::sqrt(6.0)), c2 = std::cos(th) * std::cos(th);
+    return 1.0 - std::sin(th) * (1.0 + c2 / 2.0 + 3.0 * c2 * c2 / 8.0);
+}
+
+TEST(AnalysisOutliers, CleanSwingsAreFlaggedAtTheStudentRate) {
+    // With Gaussian noise the externally studentized residual of 12 observations and 5 coefficients follows
+    // Student's t with 12 − 5 − 1 = 6 degrees of freedom: |t| > 3 on 2.40 % of clean observations (so a
+    // clean 12-course swing shows a false flag about one time in four: flags are advice, not verdicts).
+    EXPECT_NEAR(student6_tail(3.143), 0.02, 1e-4);  // table value: two-sided 0.02 at 3.143
+    const PoissonShip ship{0.04, -0.01, 0.02, 0.02, -0.03, 0.01, 1500, -900};
+    const EarthField field;
+    std::vector<double> magnetic;  // the magnetic courses that show the 12 compass courses 000°, 030°, …
+    for (const auto& o : binnacle::simulate_swing(ship, field, every(30), {}))
+        magnetic.push_back(o.compass_course_deg + o.deviation_deg);
+    constexpr int swings = 400;
+    int flagged = 0, total = 0;
+    for (int t = 0; t < swings; ++t) {
+        const binnacle::SimulationNoise noise{0.2, 0.0, 5000u + static_cast<std::uint64_t>(t)};
+        const auto an = analyze_swing(
+            binnacle::simulate_swing(ship, field, magnetic, noise, binnacle::SwingCourses::magnetic, false));
+        for (const auto& r : an.residuals) {
+            ASSERT_TRUE(r.studentized.has_value());
+            EXPECT_EQ(r.flagged, std::fabs(*r.studentized) > 3.0);
+            flagged += r.flagged;
+            ++total;
+        }
+    }
+    // 4800 observations: expect 115 ± 11 flags.
+    EXPECT_NEAR(static_cast<double>(flagged) / total, student6_tail(3.0), 0.008) << flagged << " of " << total;
 }
 
 TEST(AnalysisOutliers, FlagThresholdIsSettable) {

@@ -1,7 +1,7 @@
 // Monte Carlo check of the analysis' standard errors: 2000 noisy swings of one simulated ship.
 //
 // With σ estimated from n − 5 = 7 degrees of freedom, (Â − A)/se(A) follows Student's t with 7 degrees of
-// freedom, not the normal law: |t₇| ≤ 1 has probability 0.6494 and |t₇| ≤ 2 only 0.9146 (the normal 68.3 %
+// freedom, not the normal law: |t₇| ≤ 1 has probability 0.6494 and |t₇| ≤ 2 only 0.9144 (the normal 68.3 %
 // and 95.4 % hold when the true σ is used). Both are checked: the covariance (WᵀW)⁻¹ through the known-σ
 // coverage, and the analysis' own standard errors through the t₇ coverage.
 #include <array>
@@ -58,8 +58,10 @@ TEST(AnalysisMonteCarlo, StandardErrorsCoverTheTruthAtTheStatedRate) {
         const auto swing =
             binnacle::simulate_swing(ship, field, magnetic, noise, binnacle::SwingCourses::magnetic, false);
         ASSERT_EQ(swing.size(), 12u);
-        if (t == 0)
-            for (std::size_t i = 0; i < 12; ++i) ASSERT_NEAR(binnacle::wrap_180(swing[i].compass_course_deg - compass[i]), 0.0, 1e-9);
+        if (t == 0) {
+            for (std::size_t i = 0; i < 12; ++i)
+                ASSERT_NEAR(binnacle::wrap_180(swing[i].compass_course_deg - compass[i]), 0.0, 1e-9);
+        }
         const auto an = binnacle::analyze_swing(swing);
         ASSERT_TRUE(an.std_errors.has_value());
         ASSERT_TRUE(an.sigma_deg.has_value());
@@ -80,7 +82,7 @@ TEST(AnalysisMonteCarlo, StandardErrorsCoverTheTruthAtTheStatedRate) {
     const double n = trials;
     const double p1 = student7_central(1.0), p2 = student7_central(2.0);
     EXPECT_NEAR(p1, 0.6494, 1e-4);
-    EXPECT_NEAR(p2, 0.9146, 1e-4);
+    EXPECT_NEAR(p2, 0.9144, 1e-4);
     const char* names = "ABCDE";
     for (std::size_t k = 0; k < 5; ++k) {
         SCOPED_TRACE(std::string("coefficient ") + names[k]);

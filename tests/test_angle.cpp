@@ -85,7 +85,9 @@ void expect_correction_refused(const std::string& text) {
         ADD_FAILURE() << "accepted";
     } catch (const InputError& e) {
         // The message names the text (docs: "Throws InputError naming the text and the reason").
-        if (!text.empty()) EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
+        if (!text.empty()) {
+            EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
+        }
     }
 }
 
@@ -95,7 +97,9 @@ void expect_course_refused(const std::string& text) {
         (void)Course::parse(text);
         ADD_FAILURE() << "accepted";
     } catch (const InputError& e) {
-        if (!text.empty()) EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
+        if (!text.empty()) {
+            EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
+        }
     }
 }
 
@@ -155,7 +159,9 @@ TEST(AngleWrap, Wrap180AtTheEdges) {
         SCOPED_TRACE(c.in);
         const double w = binnacle::wrap_180(c.in);
         EXPECT_EQ(w, c.out);
-        EXPECT_FALSE(std::signbit(w));
+        if (c.out == 0.0) {
+            EXPECT_FALSE(std::signbit(w));  // never -0
+        }
     }
 }
 

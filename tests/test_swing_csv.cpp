@@ -42,8 +42,12 @@ void expect_refused(const std::string& text, long line, const std::string& field
         } else {
             EXPECT_EQ(what.rfind("swing.csv: ", 0), 0u) << what;
         }
-        if (!field.empty()) EXPECT_NE(what.find("field '" + field + "'"), std::string::npos) << what;
-        if (!needle.empty()) EXPECT_NE(what.find(needle), std::string::npos) << what;
+        if (!field.empty()) {
+            EXPECT_NE(what.find("field '" + field + "'"), std::string::npos) << what;
+        }
+        if (!needle.empty()) {
+            EXPECT_NE(what.find(needle), std::string::npos) << what;
+        }
     } catch (const std::exception& e) {
         ADD_FAILURE() << "not an InputError: " << e.what();
     }
@@ -98,7 +102,9 @@ TEST(SwingCsv, ReadsEverythingAFriendlyFileMayContain) {
         EXPECT_EQ(obs[i].compass_course_deg, want[i].kk);
         EXPECT_EQ(obs[i].deviation_deg, want[i].dev);
         EXPECT_EQ(obs[i].has_hk_ratio, want[i].has_hk);
-        if (want[i].has_hk) EXPECT_EQ(obs[i].hk_ratio, want[i].hk);
+        if (want[i].has_hk) {
+            EXPECT_EQ(obs[i].hk_ratio, want[i].hk);
+        }
         EXPECT_EQ(obs[i].line, want[i].line);
     }
 }
@@ -254,13 +260,16 @@ TEST(SwingCsv, SimulatedSwingRoundTripsBitExactly) {
         ASSERT_EQ(back.size(), swing.size());
         for (std::size_t i = 0; i < swing.size(); ++i) {
             EXPECT_TRUE(same_bits(back[i].compass_course_deg, swing[i].compass_course_deg)) << i;
-            if (std::fabs(swing[i].deviation_deg) >= 1e-4)
+            if (std::fabs(swing[i].deviation_deg) >= 1e-4) {
                 EXPECT_TRUE(same_bits(back[i].deviation_deg, swing[i].deviation_deg))
                     << i << " " << swing[i].deviation_deg << " read " << back[i].deviation_deg;
-            else  // written fixed to 20 decimals (documented)
+            } else {  // written fixed to 20 decimals (documented)
                 EXPECT_NEAR(back[i].deviation_deg, swing[i].deviation_deg, 1e-20);
+            }
             EXPECT_EQ(back[i].has_hk_ratio, swing[i].has_hk_ratio);
-            if (swing[i].has_hk_ratio) EXPECT_TRUE(same_bits(back[i].hk_ratio, swing[i].hk_ratio)) << i;
+            if (swing[i].has_hk_ratio) {
+                EXPECT_TRUE(same_bits(back[i].hk_ratio, swing[i].hk_ratio)) << i;
+            }
             EXPECT_EQ(back[i].line, static_cast<long>(i) + 2);
         }
     }
@@ -287,7 +296,9 @@ TEST(SwingCsv, AwkwardValuesRoundTrip) {
     for (std::size_t i = 0; i < tiny.size(); ++i) {
         const double got = back[big.size() + i].deviation_deg;
         EXPECT_NEAR(got, tiny[i], 1e-20) << tiny[i];
-        if (std::fabs(tiny[i]) >= 1e-19) EXPECT_EQ(std::signbit(got), std::signbit(tiny[i])) << tiny[i];
+        if (std::fabs(tiny[i]) >= 1e-19) {
+            EXPECT_EQ(std::signbit(got), std::signbit(tiny[i])) << tiny[i];
+        }
     }
     const auto& north = back[big.size() + tiny.size()];
     EXPECT_TRUE(same_bits(north.compass_course_deg, 359.99999999999994));

@@ -1,6 +1,7 @@
 // binnacle CLI end to end: help, version, option errors, standard input, output files.
 // (Analysis contracts: test_cli_analyze.cpp; table and convert: test_cli_table.cpp; hostile input:
 // test_cli_hostile.cpp.)
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -19,8 +20,29 @@ TEST_F(Cli, ExecutableAndExamplesExist) {
     ASSERT_TRUE(fs::exists(examples_dir() / "ship.json"));
 }
 
+/// The subcommands listed under "Subcommands:" in `binnacle --help` (CLI11's layout: two spaces, the name).
+std::vector<std::string> listed_subcommands(const std::string& help) {
+    std::vector<std::string> names;
+    const auto at = help.find("Subcommands:\n");
+    if (at == std::string::npos) return names;
+    std::size_t p = at + std::string("Subcommands:\n").size();
+    while (p < help.size() && help.compare(p, 2, "  ") == 0) {
+        const std::size_t start = help.find_first_not_of(' ', p);
+        const std::size_t end = help.find_first_of(" \n", start);
+        names.push_back(help.substr(start, end - start));
+        p = help.find('\n', p);
+        if (p == std::string::npos) break;
+        ++p;
+    }
+    return names;
+}
+
 TEST_F(Cli, EverySubcommandHasHelpWithExamples) {
-    for (const auto& sub : kSubcommands) {
+    // The four of the contract, and whatever else the top-level help lists.
+    std::vector<std::string> subs = kSubcommands;
+    for (const auto& s : listed_subcommands(bn({"--help"}).out))
+        if (std::find(subs.begin(), subs.end(), s) == subs.end()) subs.push_back(s);
+    for (const auto& sub : subs) {
         SCOPED_TRACE(sub);
         const RunResult r = bn({sub, "--help"});
         EXPECT_EQ(r.exit_code, 0) << r.describe();
@@ -34,7 +56,9 @@ TEST_F(Cli, TopLevelHelpListsSubcommands) {
     const RunResult r = bn({"--help"});
     EXPECT_EQ(r.exit_code, 0) << r.describe();
     EXPECT_NE(r.out.find("Examples"), std::string::npos) << r.describe();
-    for (const auto& sub : kSubcommands) EXPECT_NE(r.out.find(sub), std::string::npos) << sub << "\n" << r.describe();
+    const auto listed = listed_subcommands(r.out);
+    for (const auto& sub : kSubcommands)
+        EXPECT_NE(std::find(listed.begin(), listed.end(), sub), listed.end()) << sub << "\n" << r.describe();
 }
 
 TEST_F(Cli, Version) {

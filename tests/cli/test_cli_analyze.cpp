@@ -86,6 +86,14 @@ TEST_F(Analyze, LambdaAbsentWithoutHkRatio) {
     EXPECT_FALSE(a.contains("lambda")) << a.dump();
     EXPECT_FALSE(a.contains("lambda_mean")) << a.dump();
     EXPECT_TRUE(a.contains("classical"));
+
+    // An hk_ratio column with every value empty is no H_k/H either.
+    std::string empty_hk = "compass_course,deviation,hk_ratio\n";
+    for (int k = 0; k < 8; ++k) empty_hk += std::to_string(45 * k) + "," + std::to_string(0.1 * k - 0.3) + ",\n";
+    const json b = bn_json({"analyze", "-", "--json"}, empty_hk);
+    expect_core_contract(b);
+    EXPECT_FALSE(b.contains("lambda")) << b.dump();
+    EXPECT_FALSE(b.contains("lambda_mean")) << b.dump();
 }
 
 TEST_F(Analyze, ClassicalOnlyWithTheEightCourses) {
