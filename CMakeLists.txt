@@ -15,6 +15,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(Threads REQUIRED)
 
 add_library(binnacle_warnings INTERFACE)
 target_compile_options(binnacle_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
@@ -43,12 +45,15 @@ add_library(binnacle
   src/accuracy.cpp
   src/svg_plot.cpp
   src/study.cpp
+  src/sqlite.cpp
+  src/record.cpp
+  src/record_json.cpp
   src/swing_csv.cpp
 )
 target_include_directories(binnacle PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
-target_link_libraries(binnacle PUBLIC fmt::fmt PRIVATE Eigen3::Eigen binnacle_warnings)
+target_link_libraries(binnacle PUBLIC fmt::fmt PRIVATE Eigen3::Eigen SQLite::SQLite3 nlohmann_json::nlohmann_json binnacle_warnings Threads::Threads)
 
 add_executable(binnacle_cli
   apps/binnacle/main.cpp
@@ -58,6 +63,7 @@ add_executable(binnacle_cli
   apps/binnacle/cmd_actualize.cpp
   apps/binnacle/cmd_accuracy.cpp
   apps/binnacle/cmd_study.cpp
+  apps/binnacle/cmd_record.cpp
   apps/binnacle/cmd_simulate.cpp
   apps/binnacle/cmd_analyze.cpp
   apps/binnacle/cmd_table.cpp

@@ -52,7 +52,7 @@ double parse_ratio(std::string_view text) {
     return v;
 }
 
-enum class Column { compass_course, deviation, hk_ratio, note };
+enum class Column { compass_course, deviation, hk_ratio, note, source };
 
 }  // namespace
 
@@ -94,12 +94,13 @@ std::vector<Observation> read_swing_csv(std::istream& in, const std::string& sou
                 else if (name == "deviation") col = Column::deviation, has_dev = true;
                 else if (name == "hk_ratio") col = Column::hk_ratio;
                 else if (name == "note") col = Column::note;
+                else if (name == "source") col = Column::source;
                 else if (!name.empty() && (std::isdigit(static_cast<unsigned char>(name[0])) || name[0] == '-'))
                     throw InputError("the first line must be the header compass_course,deviation[,hk_ratio]; "
                                      "it starts with a number",
                                      source, line_no);
                 else
-                    throw InputError(fmt::format("unknown column {} (known: compass_course, deviation, hk_ratio, note)",
+                    throw InputError(fmt::format("unknown column {} (known: compass_course, deviation, hk_ratio, source, note)",
                                                  shown(f)),
                                      source, line_no);
                 if (std::find(columns.begin(), columns.end(), col) != columns.end())
@@ -142,10 +143,14 @@ std::vector<Observation> read_swing_csv(std::istream& in, const std::string& sou
                         }
                         break;
                     case Column::note:
+                        o.note = std::string(f);
+                        break;
+                    case Column::source:
+                        o.source = std::string(f);
                         break;
                 }
             } catch (const InputError& e) {
-                static constexpr const char* names[] = {"compass_course", "deviation", "hk_ratio", "note"};
+                static constexpr const char* names[] = {"compass_course", "deviation", "hk_ratio", "note", "source"};
                 throw e.with_context(source, line_no, names[static_cast<int>(columns[i])]);
             }
         }

@@ -3,11 +3,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <optional>
 
 #include <fmt/format.h>
 
 #include "binnacle/angle.hpp"
+#include "binnacle/record.hpp"
 #include "binnacle/version.hpp"
 #include "commands.hpp"
 #include "single_course_inputs.hpp"
@@ -29,6 +31,11 @@ struct ActualizeOptions {
     std::uint64_t seed = 1;
     bool json = false;
     std::string output;
+    // The compass record.
+    std::string db, vessel, compass;
+    bool dry_run = false;
+    std::string observer, deviation_source, corrector_moves, note;
+    std::optional<double> lat, lon;
 };
 
 using json = nlohmann::ordered_json;
@@ -73,6 +80,18 @@ Runner add_actualize(CLI::App& app) {
     cmd->add_option("--seed", o->seed, "Monte Carlo seed (default 1)");
     cmd->add_flag("--json", o->json, "print one JSON object");
     cmd->add_option("-o,--output", o->output, "write to this file (atomically) instead of standard output");
+    auto* vessel = cmd->add_option("--vessel", o->vessel,
+                                   "read the table from this vessel's latest full adjustment in the compass record, "
+                                   "and store the result there");
+    cmd->add_option("--compass", o->compass, "with --vessel: the compass (default: the standard one)")->needs(vessel);
+    add_db_option(cmd, o->db);
+    cmd->add_flag("--dry-run", o->dry_run, "with --vessel: compute, but store nothing");
+    cmd->add_option("--observer", o->observer, "who observed (stored in the record)");
+    cmd->add_option("--deviation-source", o->deviation_source, "how δ was found: leading line, sun, gyro, ...");
+    cmd->add_option("--corrector-moves", o->corrector_moves, "what was done with the correctors, in words");
+    cmd->add_option("--note", o->note, "free text for the record");
+    cmd->add_option("--lat", o->lat, "latitude of the observation, degrees north positive")->check(CLI::Range(-90.0, 90.0));
+    cmd->add_option("--lon", o->lon, "longitude, degrees east positive")->check(CLI::Range(-180.0, 180.0));
     describe(*cmd,
              "  binnacle actualize --course 045 --deviation 2.9E --hk-ratio 0.951 --lambda 0.922 \\\n"
              "      --coefficients 0.29,1.02,-1.13,1.28,0.35 --m-delta 0.5 --m-hk 0.01 --m-h 0.01 --m-lambda 0.01\n"
@@ -80,7 +99,9 @@ Runner add_actualize(CLI::App& app) {
              "  binnacle actualize --record table.json --course 045 --deviation 2.9E \\\n"
              "      --deflector-ashore 96.0,96.2 --deflector-aboard 91.3,91.5 --m-deflector 0.2 --json\n"
              "  binnacle actualize --record table.json --course 300 --deviation 1W \\\n"
-             "      --period-ashore 12.10,12.14,12.08 --period-aboard 12.61,12.55,12.60 --m-period 0.05\n");
+             "      --period-ashore 12.10,12.14,12.08 --period-aboard 12.61,12.55,12.60 --m-period 0.05\n"
+             "  binnacle actualize --vessel 9074729 --course 045 --deviation 2.9E --hk-ratio 0.951 --m-delta 0.5 \\\n"
+             "      --m-hk 0.01 --m-h 0.01 --m-lambda 0.01 --deviation-source \"leading line\" --observer \"2/O\"\n");
     return [o]() {
         SingleCourseObservation obs;
         try {
@@ -94,7 +115,37 @@ Runner add_actualize(CLI::App& app) {
             throw e.with_context("--deviation", 0, "");
         }
         std::optional<Coefficients> table_se;
-        const CompassTable table = o->table.load(true, o->table_errors ? &table_se : nullptr);
+        CompassTable table;
+        std::optional<Adjustment> adjustment;
+        std::unique_ptr<Record> record;
+        Compass compass;
+        if (!o->vessel.empty()) {
+            if (!o->table.coefficients.empty() || !o->table.record.empty())
+                throw InputError("give either --vessel (the compass record) or --coefficients/--record", "--vessel");
+            record = std::make_unique<Record>(record_path(o->db),
+                                              o->dry_run ? Record::Mode::read_only : Record::Mode::read_write);
+            const Vessel v = record->find_vessel(o->vessel);
+            compass = record->find_compass(v.id, o->compass);
+            adjustment = record->latest_adjustment(compass.id);
+            if (!adjustment)
+                throw InputError(fmt::format("compass \"{}\" of {} has no full adjustment in the record (binnacle swing "
+                                             "record)",
+                                             compass.name, v.name),
+                                 "--vessel");
+            table.coefficients = from_degrees({adjustment->A, adjustment->B, adjustment->C, adjustment->D, adjustment->E});
+            if (o->table.lambda) table.lambda = *o->table.lambda;
+            else if (adjustment->lambda) table.lambda = *adjustment->lambda;
+            else
+                throw InputError(fmt::format("the full adjustment of {} has no λ (no H_k/H was observed): give --lambda",
+                                             adjustment->date),
+                                 "--lambda");
+            if (o->table_errors && adjustment->se_A)
+                table_se = from_degrees({*adjustment->se_A, 0.0, 0.0, adjustment->se_D.value_or(0.0),
+                                         adjustment->se_E.value_or(0.0)});
+            if (o->adjustment_date.empty()) o->adjustment_date = adjustment->date;
+        } else {
+            table = o->table.load(true, o->table_errors ? &table_se : nullptr);
+        }
         const DirectiveForceRatio hk = o->hk.load(o->m_hk.value_or(0.0), o->m_h.value_or(0.0));
         obs.hk_ratio = hk.ratio;
         const SingleCourseSolution s = actualize(table, obs);
@@ -139,6 +190,26 @@ Runner add_actualize(CLI::App& app) {
 
         const CoefficientsDeg tab = to_degrees(table.coefficients);
         const double B = rad_to_deg(s.B), C = rad_to_deg(s.C);
+        std::optional<std::int64_t> stored_id;
+        if (record && !o->dry_run) {
+            Actualization a;
+            a.compass_id = compass.id;
+            a.adjustment_uid = adjustment->uid;
+            a.date = o->date.empty() ? iso_date_from_days(today_days()) : o->date;
+            a.latitude = o->lat, a.longitude = o->lon;
+            a.compass_course = obs.compass_course_deg, a.deviation = obs.deviation_deg;
+            a.deviation_source = o->deviation_source;
+            a.hk_method = hk.method, a.hk_detail = hk.detail, a.hk_ratio = hk.ratio, a.m_hk = hk.m_hk_rel, a.m_h = hk.m_h_rel;
+            a.lambda = table.lambda;
+            a.B = B, a.C = C, a.dB = rad_to_deg(s.dB), a.dC = rad_to_deg(s.dC);
+            a.B_simplified = rad_to_deg(s.B_simplified), a.C_simplified = rad_to_deg(s.C_simplified);
+            a.target_reading = s.target.compass_reading_deg, a.target_hk_ratio = s.target.hk_ratio;
+            if (acc) a.m_dB = acc->m_dB, a.m_dC = acc->m_dC;
+            a.observer = o->observer, a.corrector_moves = o->corrector_moves, a.note = o->note;
+            Record::Transaction tx(*record);
+            stored_id = record->add_actualization(a);
+            tx.commit();
+        }
         const double Bs = rad_to_deg(s.B_simplified), Cs = rad_to_deg(s.C_simplified);
         if (o->json) {
             json j;
@@ -183,6 +254,7 @@ Runner add_actualize(CLI::App& app) {
             if (mc) j["monte_carlo"] = {{"trials", mc->trials}, {"sd_B", mc->sd_B_deg}, {"sd_C", mc->sd_C_deg},
                                         {"mean_B", mc->mean_B_deg}, {"mean_C", mc->mean_C_deg}};
             j["warnings"] = warnings;
+            if (stored_id) j["actualization_id"] = *stored_id;
             write_output(o->output, j.dump(2) + "\n");
             return exit_ok;
         }
@@ -218,6 +290,7 @@ Runner add_actualize(CLI::App& app) {
                                  mc->trials, mc->sd_B_deg, mc->sd_C_deg);
         }
         for (const auto& w : warnings) t += "warning: " + w + "\n";
+        if (stored_id) t += fmt::format("stored as actualization #{} in {}\n", *stored_id, record->path());
         write_output(o->output, t);
         return exit_ok;
     };

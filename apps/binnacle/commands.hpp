@@ -13,5 +13,16 @@ Runner add_convert(CLI::App& app);
 Runner add_actualize(CLI::App& app);
 Runner add_accuracy(CLI::App& app);
 Runner add_study(CLI::App& app);
+Runner add_vessel(CLI::App& app);
+Runner add_compass_cmd(CLI::App& app);
+Runner add_swing(CLI::App& app);
+Runner add_history(CLI::App& app);
+Runner add_export(CLI::App& app);
+Runner add_import(CLI::App& app);
+Runner add_status(CLI::App& app);
+
+/// The record file: --db, else default_record_path() ($BINNACLE_DB, $XDG_DATA_HOME, ~/.local/share).
+std::string record_path(const std::string& db_option);
+void add_db_option(CLI::App* cmd, std::string& db);
 
 }  // namespace binnacle::cli

@@ -19,7 +19,9 @@ int main(int argc, char** argv) {
              "  binnacle simulate --ship examples/ship.json --step 45 -o swing.csv\n"
              "Run 'binnacle COMMAND --help' for each command. Exit status: 0 ok, 1 failure, 2 bad input.");
     Runner sim = add_simulate(app), ana = add_analyze(app), tab = add_table(app), con = add_convert(app),
-           act = add_actualize(app), acc = add_accuracy(app), stu = add_study(app);
+           act = add_actualize(app), acc = add_accuracy(app), stu = add_study(app), ves = add_vessel(app),
+           cmp = add_compass_cmd(app), swi = add_swing(app), his = add_history(app), exp = add_export(app),
+           imp = add_import(app), sta = add_status(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -42,6 +44,13 @@ int main(int argc, char** argv) {
             if (name == "actualize") return act();
             if (name == "accuracy") return acc();
             if (name == "study") return stu();
+            if (name == "vessel") return ves();
+            if (name == "compass") return cmp();
+            if (name == "swing") return swi();
+            if (name == "history") return his();
+            if (name == "export") return exp();
+            if (name == "import") return imp();
+            if (name == "status") return sta();
         }
         return exit_failure;
     } catch (const binnacle::InputError& e) {

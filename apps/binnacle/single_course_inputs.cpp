@@ -1,6 +1,7 @@
 #include "single_course_inputs.hpp"
 
 #include <chrono>
+#include <cctype>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -100,7 +101,9 @@ DirectiveForceRatio HkOptions::load(double m_hk, double m_h) const {
         if (!period_ashore.empty()) return ratio_from_periods(period_ashore, period_aboard, m_period);
         if (hk_nt) return ratio_from_intensities(*hk_nt, *h_nt, m_hk_nt, m_h_nt);
     } catch (const InputError& e) {
-        throw InputError(e.reason(), "--" + (e.field().empty() ? std::string("hk-ratio") : e.field()));
+        std::string opt = e.field().empty() ? std::string("hk-ratio") : e.field();
+        for (char& ch : opt) ch = ch == '_' ? '-' : static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+        throw InputError(e.reason(), "--" + opt);
     }
     throw InputError("no directive force: give --hk-ratio, --deflector-ashore/--deflector-aboard, "
                      "--period-ashore/--period-aboard, or --hk-nt/--h-nt",

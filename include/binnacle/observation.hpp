@@ -1,6 +1,8 @@
 // binnacle/observation.hpp -- one observation of deviation, as a swing records it.
 #pragma once
 
+#include <string>
+
 namespace binnacle {
 
 /// One observation of a swing as `binnacle analyze` reads it (degrees at this edge).
@@ -10,6 +12,8 @@ struct Observation {
     double hk_ratio = 0;            ///< H_k/H observed; meaningful only when has_hk_ratio
     bool has_hk_ratio = false;
     long line = 0;                  ///< source line (0 when not read from a file)
+    std::string source;             ///< how δ was found ("leading line", "sun", …), may be empty
+    std::string note;               ///< free text, may be empty
 };
 
 }  // namespace binnacle

@@ -6,7 +6,8 @@
 //   045,-0.75,0.985
 //
 // Columns by header name, in any order: compass_course and deviation are required, hk_ratio (H_k/H,
-// dimensionless) is optional and may be empty on some lines; note (free text) is allowed and ignored.
+// dimensionless) is optional and may be empty on some lines; source (how δ was found) and note (free
+// text) are optional and kept with the observation.
 // Courses accept 045, 45.5, 45°30', NE; deviations 3.5, -2, 3.5E, 2W, 3°30'E. A UTF-8 byte-order mark
 // and CR LF line ends are accepted. Anything else is refused with an InputError naming the line and field:
 // a missing or unknown column, a wrong number of fields, text where a number belongs, NaN or infinity,

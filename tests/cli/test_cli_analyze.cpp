@@ -149,6 +149,16 @@ TEST_F(Analyze, ExampleShipTruthMatchesAnalysis) {
     EXPECT_EQ(field(truth, "observations").size() + 1, count_lines(csv.out));
 }
 
+TEST_F(Analyze, ShipOnStandardInputPureQuadrantal) {
+    // Soft iron a = −e only: D = (a − e)/2λ = 0.1 rad = 5.7296°, nothing else (the README's example).
+    const RunResult s = bn({"simulate", "--ship", "-", "--step", "15"}, R"({"H":18000,"Z":0,"a":0.1,"e":-0.1})");
+    ASSERT_EQ(s.exit_code, 0) << s.describe();
+    const json a = bn_json({"analyze", "-", "--json", "--no-table"}, s.out);
+    expect_core_contract(a);
+    expect_coefficients(a, {0, 0, 0, 0.1 * kDegPerRad, 0}, kTight, "pure quadrantal");
+    EXPECT_NEAR(a.value("lambda", 0.0), 1.0, kTight);
+}
+
 TEST_F(Analyze, OtherShipsRecovered) {
     struct Ship {
         std::string coefficients;  // passed as --coefficients=…
