@@ -22,3 +22,6 @@ add_subdirectory(cli)
 
 # The single-course method (actualize, accuracy, study), refereed by the simulator.
 add_subdirectory(single_course)
+
+# The compass record (SQLite on disk, no mocks): reliability and CLI tests.
+add_subdirectory(record)

@@ -130,33 +130,48 @@ TEST(Table, UnphysicalShipIsADomainError) {
 }
 
 /// The largest |δ| of the simulated ship by brute force: a 0.001° scan of magnetic courses (the curve
-/// (KK(θ), δ(θ)) is the same curve as δ(KK), so its maximum is the same).
+/// (KK(θ), δ(θ)) is the same curve as δ(KK), so its maximum is the same), then refined by bisection on
+/// the sign of the slope of |δ(θ)| within ±0.001° of the best sample: far finer than the 1e-6° asked.
 struct Brute {
     double deviation_deg = 0;
     double compass_course_deg = 0;
 };
 Brute brute_force_largest(const Scenario& s) {
-    Brute b;
-    double best = -1;
+    auto absdev = [&](double theta) { return std::fabs(binnacle::on_magnetic_course(s.ship, s.field, theta).deviation_rad); };
+    double best = -1, at = 0;
     for (int i = 0; i < 360000; ++i) {
-        const auto h = binnacle::on_magnetic_course(s.ship, s.field, deg_to_rad(i * 0.001));
-        if (std::fabs(h.deviation_rad) > best) {
-            best = std::fabs(h.deviation_rad);
-            b.deviation_deg = rad_to_deg(h.deviation_rad);
-            b.compass_course_deg = rad_to_deg(h.compass_course_rad);
+        const double theta = deg_to_rad(i * 0.001), v = absdev(theta);
+        if (v > best) {
+            best = v;
+            at = theta;
         }
+    }
+    double lo = at - deg_to_rad(0.001), hi = at + deg_to_rad(0.001);
+    for (int it = 0; it < 60; ++it) {
+        const double mid = 0.5 * (lo + hi), h = 1e-9;
+        if (absdev(mid + h) > absdev(mid - h)) lo = mid;
+        else hi = mid;
+    }
+    const auto top = binnacle::on_magnetic_course(s.ship, s.field, 0.5 * (lo + hi));
+    Brute b;
+    b.deviation_deg = rad_to_deg(top.deviation_rad);
+    b.compass_course_deg = rad_to_deg(top.compass_course_rad);
+    if (std::fabs(top.deviation_rad) < best) {  // never worse than the best sample
+        const auto g = binnacle::on_magnetic_course(s.ship, s.field, at);
+        b.deviation_deg = rad_to_deg(g.deviation_rad);
+        b.compass_course_deg = rad_to_deg(g.compass_course_rad);
     }
     return b;
 }
 
 TEST(Table, LargestDeviationAgreesWithABruteForceScan) {
     std::mt19937_64 rng(0x5eed0603);
-    for (int i = 0; i < 4; ++i) {
+    for (int i = 0; i < 6; ++i) {
         const Scenario s = random_scenario(rng);
         const Coefficients c = s.ship.coefficients(s.field);
         const Brute b = brute_force_largest(s);
         const auto got = binnacle::largest_deviation(c, 3.0);
-        EXPECT_NEAR(got.deviation_deg, b.deviation_deg, 1e-6);
+        EXPECT_NEAR(got.deviation_deg, b.deviation_deg, 1e-9);  // asked: 1e-6°; both are far better
         EXPECT_LT(course_gap(got.compass_course_deg, b.compass_course_deg), 0.01);
         // The reported course really shows the reported deviation.
         const auto sim = binnacle::on_compass_course(s.ship, s.field, deg_to_rad(got.compass_course_deg));
