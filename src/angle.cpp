@@ -125,7 +125,11 @@ Dms parse_dms(std::string_view text, const char* what, const char* examples, boo
             lx.skip_space();
         }
     }
-    if (!lx.done()) throw fail(fmt::format("unexpected {}", quoted(text.substr(lx.i))));
+    if (!lx.done()) {
+        if (out.hemisphere && (std::isdigit(static_cast<unsigned char>(lx.s[lx.i])) || lx.s[lx.i] == '-' || lx.s[lx.i] == '+'))
+            throw fail("exponent notation is not accepted: E means east");
+        throw fail(fmt::format("unexpected {}", quoted(text.substr(lx.i))));
+    }
     if (!std::isfinite(out.value)) throw fail("not a finite number");
     return out;
 }

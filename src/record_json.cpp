@@ -270,7 +270,7 @@ int Record::import_json(const std::string& text, const std::string& source) {
     json root;
     try {
         root = json::parse(text);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {
         throw InputError(fmt::format("not valid JSON ({})", e.what()), source);
     }
     const Reader r{source, ""};

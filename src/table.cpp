@@ -12,8 +12,8 @@
 namespace binnacle {
 
 std::vector<TableRow> deviation_table(const Coefficients& c, double step_deg, TableEntry entry) {
-    if (!std::isfinite(step_deg) || step_deg <= 0.0 || step_deg > 180.0)
-        throw InputError(fmt::format("the table step must be more than 0° and at most 180° (got {:g})", step_deg),
+    if (!std::isfinite(step_deg) || step_deg < 0.1 || step_deg > 180.0)
+        throw InputError(fmt::format("the table step must be at least 0.1° and at most 180° (got {:g})", step_deg),
                          {}, 0, "step");
     const double count = 360.0 / step_deg;
     if (std::fabs(count - std::round(count)) > 1e-9 * count)

@@ -1,5 +1,6 @@
 #include "cli_common.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -99,7 +100,13 @@ CoefficientsDeg parse_coefficient_list(const std::string& text, const std::strin
         }
         if (comma == std::string::npos) break;
         start = comma + 1;
-        if (v.size() > 5) break;
+        if (v.size() == 5) {
+            const auto extra = 1 + std::count(text.begin() + static_cast<std::ptrdiff_t>(start), text.end(), ',');
+            throw InputError(fmt::format("expected five coefficients A,B,C,D,E in degrees (e.g. 0.3,-4.2,2.9,1.1,-0.2), "
+                                         "got {}",
+                                         5 + extra),
+                             option);
+        }
     }
     if (v.size() != 5)
         throw InputError(fmt::format("expected five coefficients A,B,C,D,E in degrees (e.g. 0.3,-4.2,2.9,1.1,-0.2), "
@@ -121,7 +128,7 @@ AnalysisRecord read_analysis_json(const std::string& text, const std::string& so
     nlohmann::ordered_json j;
     try {
         j = nlohmann::ordered_json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {
         throw InputError(fmt::format("not valid JSON ({})", e.what()), source);
     }
     if (!j.is_object()) throw InputError("expected a JSON object as `binnacle analyze --json` prints it", source);
@@ -175,7 +182,12 @@ Coefficients load_coefficients(const std::string& list, const std::string& input
     const std::string text = read_input(input);
     if (looks_like_json(text)) return from_degrees(read_analysis_json(text, display_name(input)).coefficients);
     std::istringstream in(text);
-    return analyze_swing(read_swing_csv(in, display_name(input))).coefficients;
+    const auto obs = read_swing_csv(in, display_name(input));
+    try {
+        return analyze_swing(obs).coefficients;
+    } catch (const InputError& e) {
+        throw e.with_context(display_name(input), 0, "");
+    }
 }
 
 }  // namespace binnacle::cli

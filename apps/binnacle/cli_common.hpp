@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "binnacle/coefficients.hpp"
+#include "binnacle/error.hpp"
 
 namespace binnacle::cli {
 
@@ -50,6 +51,17 @@ nlohmann::ordered_json to_json(const CoefficientsDeg& c);
 
 /// A number for JSON: the value, or null if it is not finite (never a NaN in output).
 nlohmann::ordered_json number_or_null(double v);
+
+/// Runs `f`; a DomainError (an unphysical ship or request) becomes an InputError naming `source`, the
+/// input that described the ship.
+template <class F>
+auto blame(const std::string& source, F&& f) -> decltype(f()) {
+    try {
+        return f();
+    } catch (const DomainError& e) {
+        throw InputError(e.what(), source);
+    }
+}
 
 /// Adds the formatter and footer common to every subcommand (examples in --help).
 void describe(CLI::App& app, const std::string& examples);

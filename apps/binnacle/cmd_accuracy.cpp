@@ -101,6 +101,8 @@ Runner add_accuracy(CLI::App& app) {
              "  binnacle accuracy --target 0.5 --m-delta 0 --m-hk 0 --m-h 0      # the λ accuracy needed\n"
              "  binnacle accuracy --course 090 --bias-lambda 0.02                # systematic error of a wrong λ\n");
     return [o]() {
+      const std::string source = !o->table.record.empty() ? display_name(o->table.record) : "--coefficients";
+      return blame(source, [&]() -> int {
         const bool ideal = o->table.coefficients.empty() && o->table.record.empty();
         const CompassTable t = o->table.load(false);
         ActualizeErrors e;
@@ -193,6 +195,7 @@ Runner add_accuracy(CLI::App& app) {
         if (!o->plot.empty()) s += "Fig. 1 written to " + o->plot + "\n";
         write_output(o->output, s);
         return exit_ok;
+      });
     };
 }
 

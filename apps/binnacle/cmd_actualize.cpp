@@ -148,7 +148,10 @@ Runner add_actualize(CLI::App& app) {
         }
         const DirectiveForceRatio hk = o->hk.load(o->m_hk.value_or(0.0), o->m_h.value_or(0.0));
         obs.hk_ratio = hk.ratio;
-        const SingleCourseSolution s = actualize(table, obs);
+        const std::string source = !o->vessel.empty()       ? "--vessel"
+                                   : !o->table.record.empty() ? display_name(o->table.record)
+                                                              : "--coefficients";
+        const SingleCourseSolution s = blame(source, [&] { return actualize(table, obs); });
 
         ActualizeContext ctx;
         ctx.alongside = o->alongside;
@@ -178,7 +181,7 @@ Runner add_actualize(CLI::App& app) {
         std::optional<CourseAccuracy> acc;
         std::optional<MonteCarloResult> mc;
         if (have_errors) {
-            acc = accuracy_for(table, obs, err);
+            acc = blame(source, [&] { return accuracy_for(table, obs, err); });
             if (o->monte_carlo > 1) {
                 const bool tty = ::isatty(STDERR_FILENO);
                 mc = monte_carlo(table, obs, err, o->monte_carlo, o->seed, 0, [tty](double f) {

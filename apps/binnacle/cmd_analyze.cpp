@@ -158,7 +158,12 @@ Runner add_analyze(CLI::App& app) {
         const auto obs = read_swing_csv(in, display_name(o->input));
         AnalysisOptions opt;
         opt.flag_sigma = o->flag_sigma;
-        const SwingAnalysis a = analyze_swing(obs, opt);
+        SwingAnalysis a;
+        try {
+            a = analyze_swing(obs, opt);
+        } catch (const InputError& e) {
+            throw e.with_context(display_name(o->input), 0, "");
+        }
         write_output(o->output, o->json ? analysis_json(a, *o).dump(2) + "\n" : analysis_text(a, *o));
         return exit_ok;
     };

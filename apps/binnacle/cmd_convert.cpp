@@ -76,9 +76,12 @@ Runner add_convert(CLI::App& app) {
         } else {
             exact = load_coefficients(o->coefficients, o->input);
         }
+        const std::string source = !o->approximate.empty() ? "--approximate"
+                                   : o->input.empty()       ? "--coefficients"
+                                                            : display_name(o->input);
         if (!course_given) {
             const CoefficientsDeg ex = to_degrees(exact);
-            const CoefficientsDeg ap = fourier_coefficients(exact);
+            const CoefficientsDeg ap = blame(source, [&] { return fourier_coefficients(exact); });
             if (o->json) {
                 nlohmann::ordered_json j = {{"coefficients", to_json(ex)},
                                     {"approximate", to_json(ap)},
@@ -102,9 +105,16 @@ Runner add_convert(CLI::App& app) {
             throw e.with_context("--variation", 0, "");
         }
         CourseSet s;
-        if (!o->compass.empty()) s = from_compass_course(exact, parse_course_option(o->compass, "--compass"), var);
-        else if (!o->magnetic.empty()) s = from_magnetic_course(exact, parse_course_option(o->magnetic, "--magnetic"), var);
-        else s = from_true_course(exact, parse_course_option(o->true_course, "--true"), var);
+        if (!o->compass.empty()) {
+            const Course k = parse_course_option(o->compass, "--compass");
+            s = blame(source, [&] { return from_compass_course(exact, k, var); });
+        } else if (!o->magnetic.empty()) {
+            const Course m = parse_course_option(o->magnetic, "--magnetic");
+            s = blame(source, [&] { return from_magnetic_course(exact, m, var); });
+        } else {
+            const Course t = parse_course_option(o->true_course, "--true");
+            s = blame(source, [&] { return from_true_course(exact, t, var); });
+        }
         write_output(o->output, o->json ? course_json(s).dump(2) + "\n" : course_text(s));
         return exit_ok;
     };

@@ -250,7 +250,12 @@ Runner add_swing(CLI::App& app) {
         const std::string text = read_input(o->input);
         std::istringstream in(text);
         const auto obs = read_swing_csv(in, display_name(o->input));
-        const SwingAnalysis an = analyze_swing(obs);
+        SwingAnalysis an;
+        try {
+            an = analyze_swing(obs);
+        } catch (const InputError& e) {
+            throw e.with_context(display_name(o->input), 0, "");
+        }
         for (const auto& c : o->correctors) a.correctors.push_back(parse_corrector(c));
         const CoefficientsDeg c = to_degrees(an.coefficients);
         a.place = o->place, a.adjuster = o->adjuster, a.latitude = o->lat, a.longitude = o->lon;

@@ -44,7 +44,7 @@ PoissonShip read_ship(const std::string& name, EarthField& field, bool H_given, 
     nlohmann::ordered_json j;
     try {
         j = nlohmann::ordered_json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {
         throw InputError(fmt::format("not valid JSON ({})", e.what()), src);
     }
     if (!j.is_object()) throw InputError("expected a JSON object with the ship's Poisson parameters", src);
@@ -64,6 +64,9 @@ PoissonShip read_ship(const std::string& name, EarthField& field, bool H_given, 
             if (j.contains(k)) throw InputError("give either Poisson parameters or coefficients, not both", src, 0, k);
         const auto& c = j["coefficients"];
         if (!c.is_object()) throw InputError("must be an object {A, B, C, D, E} in degrees", src, 0, "coefficients");
+        for (auto it = c.begin(); it != c.end(); ++it)
+            if (it.key().size() != 1 || std::string("ABCDE").find(it.key()) == std::string::npos)
+                throw InputError("unknown key (known: A, B, C, D, E)", src, 0, "coefficients." + it.key());
         CoefficientsDeg d;
         d.A = number_field(c, "A", src, 0);
         d.B = number_field(c, "B", src, 0);
@@ -71,7 +74,8 @@ PoissonShip read_ship(const std::string& name, EarthField& field, bool H_given, 
         d.D = number_field(c, "D", src, 0);
         d.E = number_field(c, "E", src, 0);
         const double lambda = number_field(j, "lambda", src, 1.0);
-        if (!(lambda > 0)) throw InputError("must be positive", src, 0, "lambda");
+        if (!(lambda >= 0.05 && lambda <= 5.0))
+            throw InputError("must be a shielding factor between 0.05 and 5 (usually 0.7–1.0)", src, 0, "lambda");
         return PoissonShip::from_coefficients(from_degrees(d), lambda, field);
     }
     PoissonShip s;
@@ -157,8 +161,12 @@ Runner add_simulate(CLI::App& app) {
                                                   o->lambda, field);
         else throw InputError("no ship: give --ship FILE.json or --coefficients A,B,C,D,E", "--ship");
         SimulationNoise noise{o->noise_deviation, o->noise_hk, o->seed};
-        const auto obs = simulate_swing(ship, field, course_list(*o), noise,
-                                        o->magnetic ? SwingCourses::magnetic : SwingCourses::compass, !o->no_hk);
+        const std::string source = o->ship.empty() ? "--coefficients" : display_name(o->ship);
+        const auto course_degrees = course_list(*o);
+        const auto obs = blame(source, [&] {
+            return simulate_swing(ship, field, course_degrees, noise, o->magnetic ? SwingCourses::magnetic : SwingCourses::compass,
+                                  !o->no_hk);
+        });
         if (o->json) {
             nlohmann::ordered_json arr = nlohmann::ordered_json::array();
             for (const auto& ob : obs) {

@@ -27,7 +27,8 @@ Runner add_table(CLI::App& app) {
     cmd->add_option("INPUT", o->input, "analysis JSON (from analyze --json) or swing CSV; - for stdin");
     cmd->add_option("--coefficients", o->coefficients,
                     "A,B,C,D,E in degrees (exact x 180/pi, as analyze prints them); E/W notation allowed");
-    cmd->add_option("--step", o->step, "course step in degrees; must divide 360 (default 15)");
+    cmd->add_option("--step", o->step, "course step in degrees; must divide 360 (default 15)")
+        ->check(CLI::Range(0.1, 180.0));
     cmd->add_option("--by", o->by, "enter the table with the compass course (default) or the magnetic course")
         ->check(CLI::IsMember({"compass", "magnetic"}));
     cmd->add_option("--limit", o->limit, "largest acceptable deviation, degrees (default 3, the Register's)")
@@ -43,7 +44,9 @@ Runner add_table(CLI::App& app) {
     return [o]() {
         const Coefficients c = load_coefficients(o->coefficients, o->input);
         const TableEntry entry = o->by == "magnetic" ? TableEntry::magnetic : TableEntry::compass;
-        const auto rows = deviation_table(c, o->step, entry);
+        const std::string source = o->input.empty() ? "--coefficients" : display_name(o->input);
+        const auto rows = blame(source, [&] { return deviation_table(c, o->step, entry); });
+        const LargestDeviation big = blame(source, [&] { return largest_deviation(c, o->limit); });
         std::string text;
         if (o->json) {
             text = table_json(rows).dump(2) + "\n";
@@ -52,7 +55,7 @@ Runner add_table(CLI::App& app) {
         } else {
             text = fmt::format("Deviation table, every {:g}\u00b0 of {} course\n", o->step, o->by);
             text += format_table_text(rows, entry, o->decimals);
-            text += largest_text(largest_deviation(c, o->limit)) + "\n";
+            text += largest_text(big) + "\n";
         }
         write_output(o->output, text);
         return exit_ok;

@@ -33,12 +33,18 @@ CompassTable CompassTableOptions::load(bool required, std::optional<Coefficients
             throw InputError("no λ in the record (the swing had no hk_ratio column): give --lambda", display_name(record),
                              0, "lambda");
         if (std_errors) {
-            nlohmann::json j = nlohmann::json::parse(text);
-            if (j.contains("std_errors") && j["std_errors"].is_object()) {
+            // The same text read_analysis_json has just parsed and checked.
+            const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+            if (j.is_object() && j.contains("std_errors") && j["std_errors"].is_object()) {
                 CoefficientsDeg se;
                 auto get = [&](const char* k) {
-                    const auto& v = j["std_errors"][k];
-                    return v.is_number() ? v.get<double>() : 0.0;
+                    const auto& jse = j["std_errors"];
+                    if (!jse.contains(k) || !jse[k].is_number()) return 0.0;
+                    const double v = jse[k].get<double>();
+                    if (!std::isfinite(v) || v < 0.0 || v > 90.0)
+                        throw InputError("not a plausible standard error in degrees", display_name(record), 0,
+                                         std::string("std_errors.") + k);
+                    return v;
                 };
                 se = {get("A"), get("B"), get("C"), get("D"), get("E")};
                 *std_errors = from_degrees(se);

@@ -20,7 +20,7 @@ enum class TableEntry { compass, magnetic };
 
 /// The exact residual deviation on every `step_deg` course from 000°: entered with the compass course
 /// (δ from eq. (1) in closed form) or with the magnetic course (δ on that magnetic course, and the compass
-/// course to steer = magnetic − δ). `step_deg` must be in (0, 180] and divide 360 into whole steps within
+/// course to steer = magnetic − δ). `step_deg` must be in [0.1, 180] and divide 360 into whole steps within
 /// 1e-9 (10 and 15 are usual). Throws InputError for another step, DomainError for an unphysical ship.
 std::vector<TableRow> deviation_table(const Coefficients& c, double step_deg, TableEntry entry = TableEntry::compass);
 

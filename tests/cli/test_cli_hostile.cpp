@@ -114,12 +114,10 @@ std::vector<Hostile> cases() {
          {"stdin:1"}));
     add(make("FourDistinctHeadings",
          {{"four.csv", text("compass_course,deviation\n0,1\n90,2\n180,1\n270,3\n0,1.1\n90.2,2.1\n")}}, {},
-         {"analyze", "four.csv", "--json"}, {}, {"four.csv"}, Known::not_named,
-         "a swing with 4 distinct headings is refused without naming the input file"));
+         {"analyze", "four.csv", "--json"}, {}, {"four.csv"}));
     add(make("HeadingsInAHalfCircle",
          {{"half.csv", text("compass_course,deviation\n0,1\n30,2\n60,1\n90,3\n120,1.1\n150,1\n170,0.5\n")}}, {},
-         {"analyze", "half.csv", "--json"}, {}, {"half.csv"}, Known::not_named,
-         "a swing with all headings in one half circle is refused without naming the input file"));
+         {"analyze", "half.csv", "--json"}, {}, {"half.csv"}));
     add(make("HkRatioZero", {{"hk0.csv", text(kHeader + "0,1,0.9\n45,2,0\n90,1,0.9\n")}}, {},
          {"analyze", "hk0.csv", "--json"}, {}, {"hk0.csv:3", "'hk_ratio'"}));
     add(make("HkRatioNegative", {{"hk.csv", text(kHeader + "0,1,-0.9\n")}}, {}, {"analyze", "hk.csv", "--json"}, {},
@@ -127,8 +125,7 @@ std::vector<Hostile> cases() {
     add(make("UnphysicalFit",
          {{"wild.csv", text("compass_course,deviation\n0,170\n45,-170\n90,90\n135,-90\n180,179\n225,0\n270,-179\n"
                             "315,10\n")}},
-         {}, {"analyze", "wild.csv", "--json"}, {}, {"wild.csv:5"}, Known::not_named,
-         "a swing whose fitted coefficients are unphysical is refused as \"line 5: ...\" without the file name"));
+         {}, {"analyze", "wild.csv", "--json"}, {}, {"wild.csv:5"}));
     add(make("NonExistentFile", {}, {}, {"analyze", "missing.csv", "--json"}, {}, {"missing.csv"}));
     add(make("DirectoryAsInput", {}, {"adir"}, {"analyze", "adir", "--json"}, {}, {"adir"}));
     add(make("TableOfGarbageOnStdin", {}, {}, {"table", "-", "--json"}, text("000,1\n045,2\n"), {"stdin:1"}));
@@ -147,10 +144,7 @@ std::vector<Hostile> cases() {
          {"table", "a.json", "--json"}, {}, {"a.json", "coefficients.B"}));
     add(make("AnalysisJsonNumberOverflow",
          {{"a.json", text(R"({"coefficients": {"A": 1, "B": 2, "C": 0, "D": 0, "E": 1e400}})")}}, {},
-         {"table", "a.json", "--json"}, {}, {"a.json"}, Known::exit_status,
-         "`binnacle table a.json` with a number 1e400 in the JSON exits 1 with \"binnacle: "
-         "[json.exception.out_of_range.406] number overflow parsing '1e400'\" (expected exit 2 naming a.json): "
-         "read_analysis_json catches only json::parse_error"));
+         {"table", "a.json", "--json"}, {}, {"a.json"}));
 
     // ---- --coefficients ----------------------------------------------------------------------------
     for (const std::string sub : {"table", "convert", "simulate"}) {
@@ -162,12 +156,9 @@ std::vector<Hostile> cases() {
     add(make("CoefficientSignAndLetter", {}, {}, {"table", "--coefficients=-0.5E,6,-4,2,0.3", "--json"}, {},
          {"--coefficients", "ambiguous"}));
     add(make("EightCoefficients", {}, {}, {"table", "--coefficients", "1,2,3,4,5,6,7,8", "--json"}, {},
-         {"--coefficients", "got 8"}, Known::not_named,
-         "`--coefficients 1,2,3,4,5,6,7,8` is refused as \"got 6\" (parse_coefficient_list stops counting at 6)"));
+         {"--coefficients", "got 8"}));
     add(make("UnphysicalCoefficients", {}, {}, {"table", "--coefficients", "0,80,0,0,0", "--json"}, {},
-         {"--coefficients"}, Known::not_named,
-         "`table --coefficients 0,80,0,0,0` (a ship's field stronger than the Earth's) is refused as \"binnacle: no "
-         "magnetic heading shows compass course 60.00°: ...\" without naming --coefficients"));
+         {"--coefficients"}));
 
     // ---- table --step ------------------------------------------------------------------------------
     add(make("TableStep7", {}, {}, {"table", "--coefficients", "0.5,6,-4,2,0.3", "--step", "7", "--json"}, {}, {"step"}));
@@ -175,9 +166,7 @@ std::vector<Hostile> cases() {
     add(make("TableStepNegative", {}, {}, {"table", "--coefficients", "0.5,6,-4,2,0.3", "--step=-15", "--json"}, {},
          {"step"}));
     add(make("TableStepTiny", {}, {}, {"table", "--coefficients", "0.5,6,-4,2,0.3", "--step", "1e-300", "--json"}, {},
-         {"step"}, Known::exit_status,
-         "`table --step 1e-300` exits 1 with \"binnacle: vector::reserve\" (expected exit 2 naming the step; "
-         "deviation_table converts 3.6e302 rows to int and reserves them)"));
+         {"step"}));
     add(make("SimulateStep7", {}, {}, {"simulate", "--coefficients", "0.5,6,-4,2,0.3", "--step", "7"}, {}, {"--step"}));
 
     // ---- convert courses and variation -------------------------------------------------------------
@@ -208,9 +197,7 @@ std::vector<Hostile> cases() {
          {"simulate", "--ship", "ship.json"}, {}, {"ship.json", "'colour'"}));
     add(make("ShipUnknownKeyInCoefficients",
          {{"ship.json", text(R"({"coefficients": {"A": 1, "B": 2, "C": 3, "D": 1, "E": 0, "F": 9}, "lambda": 0.9})")}},
-         {}, {"simulate", "--ship", "ship.json"}, {}, {"ship.json", "F"}, Known::exit_status,
-         "a ship JSON with an unknown key inside \"coefficients\" ({\"coefficients\": {..., \"F\": 9}}) is accepted "
-         "(exit 0): unknown keys are refused only at the top level"));
+         {}, {"simulate", "--ship", "ship.json"}, {}, {"ship.json", "F"}));
     add(make("ShipNumberAsString", {{"ship.json", text(R"({"a": "-0.05"})")}}, {}, {"simulate", "--ship", "ship.json"}, {},
          {"ship.json", "'a'"}));
     add(make("ShipLambdaZero",
@@ -223,14 +210,9 @@ std::vector<Hostile> cases() {
          {"simulate", "--ship", "ship.json"}, {}, {"ship.json"}));
     add(make("ShipLambdaTiny",
          {{"ship.json", text(R"({"coefficients": {"A": 1, "B": 2, "C": 3, "D": 1, "E": 0}, "lambda": 1e-300})")}}, {},
-         {"simulate", "--ship", "ship.json"}, {}, {"ship.json"}, Known::not_named,
-         "a ship JSON with lambda 1e-300 is refused as \"binnacle: no magnetic heading shows compass course "
-         "0.000°\" without naming the ship file"));
+         {"simulate", "--ship", "ship.json"}, {}, {"ship.json"}));
     add(make("ShipNumberOverflow", {{"ship.json", text(R"({"a": 1e400})")}}, {}, {"simulate", "--ship", "ship.json"}, {},
-         {"ship.json"}, Known::exit_status,
-         "`simulate --ship ship.json` with {\"a\": 1e400} exits 1 with \"binnacle: [json.exception.out_of_range.406] "
-         "number overflow parsing '1e400'\" (expected exit 2 naming ship.json): read_ship catches only "
-         "json::parse_error"));
+         {"ship.json"}));
     add(make("ShipMissingFile", {}, {}, {"simulate", "--ship", "noship.json"}, {}, {"noship.json"}));
     add(make("ShipDirectory", {}, {"adir"}, {"simulate", "--ship", "adir"}, {}, {"adir"}));
     add(make("ShipAndCoefficientsBoth", {}, {}, {"simulate", "--ship", ship_path(), "--coefficients", "1,2,3,4,5"}, {},

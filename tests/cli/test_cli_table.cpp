@@ -102,10 +102,8 @@ TEST_F(Table, NegativeCoefficientsWithEqualsSign) {
 TEST_F(Table, NegativeCoefficientsAsSeparateArgument) {
     const json eq = bn_json({"table", "--coefficients=-1,2,3,4,5", "--step", "15", "--json"});
     const RunResult r = bn({"table", "--coefficients", "-1,2,3,4,5", "--step", "15", "--json"});
-    if (r.exit_code != 0)
-        GTEST_SKIP() << "BUG: `binnacle table --coefficients -1,2,3,4,5` is refused (CLI11 takes -1,... for an "
-                        "option): "
-                     << r.describe();
+    ASSERT_EQ(r.exit_code, 0) << "`--coefficients -1,2,3,4,5` (a negative first value as its own argument): "
+                              << r.describe();
     EXPECT_EQ(parse_json(r.out, r.describe()), eq);
     const RunResult all_negative = bn({"table", "--coefficients", "-1,-2,-3,-4,-5", "--json"});
     EXPECT_EQ(all_negative.exit_code, 0) << all_negative.describe();
