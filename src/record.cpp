@@ -5,8 +5,14 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <random>
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 #include <fmt/format.h>
 
@@ -135,6 +141,7 @@ void check_text(const std::string& s, const char* field, std::size_t max, bool m
         if ((n == 1 && cp < 0x80) || (n == 2 && cp < 0x800) || (n == 3 && cp < 0x10000) || cp > 0x10FFFF ||
             (cp >= 0xD800 && cp <= 0xDFFF))
             throw InputError("is not valid UTF-8 (overlong or surrogate)", {}, 0, field);
+        if (cp >= 0x80 && cp <= 0x9F) throw InputError("contains a control character (C1)", {}, 0, field);
         i += static_cast<std::size_t>(n) + 1;
     }
 }
@@ -150,13 +157,55 @@ void check_date(const std::string& d, const char* field) { (void)days_from_iso_d
 
 }  // namespace
 
+/// A savepoint: the statements between construction and release() stand or fall together, inside an
+/// enclosing transaction or on their own.
+class Savepoint {
+public:
+    Savepoint(sqlite3* db, const char* name) : db_(db), name_(name) {
+        detail::exec(db_, fmt::format("SAVEPOINT {}", name_).c_str());
+    }
+    ~Savepoint() {
+        if (!done_) {
+            sqlite3_exec(db_, fmt::format("ROLLBACK TO {}", name_).c_str(), nullptr, nullptr, nullptr);
+            sqlite3_exec(db_, fmt::format("RELEASE {}", name_).c_str(), nullptr, nullptr, nullptr);
+        }
+    }
+    void release() {
+        detail::exec(db_, fmt::format("RELEASE {}", name_).c_str());
+        done_ = true;
+    }
+    Savepoint(const Savepoint&) = delete;
+    Savepoint& operator=(const Savepoint&) = delete;
+
+private:
+    sqlite3* db_;
+    const char* name_;  // a constant of the program
+    bool done_ = false;
+};
+
 // ---------------------------------------------------------------------------------------------------
 // Opening, checking and migrating.
 
 struct Record::Impl {
     sqlite3* db = nullptr;
-    ~Impl() {
+    int version = 0;          ///< schema version of the open file
+    std::string pending_temp; ///< a new record being built under this name until its first commit
+    int dir_lock = -1;        ///< the directory, flock()ed while a new record is pending: one creator at a time
+    void close() {
         if (db) sqlite3_close_v2(db);
+        db = nullptr;
+    }
+    void unlock() {
+        if (dir_lock >= 0) ::close(dir_lock);  // releases the flock
+        dir_lock = -1;
+    }
+    ~Impl() {
+        close();
+        if (!pending_temp.empty()) {
+            ::unlink(pending_temp.c_str());
+            ::unlink((pending_temp + "-journal").c_str());
+        }
+        unlock();
     }
 };
 
@@ -188,7 +237,18 @@ void migrate_to(sqlite3* db, int version) {
     }
 }
 
-sqlite3* open_checked(const std::string& path, bool write, int migrate_version) {
+/// Opens and checks a record. `fresh`: a new, empty file of our own (journal_mode DELETE until it is
+/// published under its real name, so that no WAL file is left under the temporary name).
+sqlite3* open_checked(const std::string& path, bool write, int migrate_version, bool fresh = false) {
+    if (!fresh) {
+        std::error_code ec;
+        const auto size = std::filesystem::file_size(path, ec);
+        if (!ec && size < 512)
+            throw InputError(fmt::format("{} bytes: not a Binnacle record (too short to be a database; a record is "
+                                         "never empty)",
+                                         size),
+                             path);
+    }
     sqlite3* db = nullptr;
     const int flags = (write ? SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE : SQLITE_OPEN_READONLY) |
                       SQLITE_OPEN_FULLMUTEX;
@@ -208,11 +268,14 @@ sqlite3* open_checked(const std::string& path, bool write, int migrate_version) 
             Stmt q(db, "PRAGMA quick_check");
             std::string first;
             if (q.step()) first = q.text(0);
-            if (first != "ok")
+            if (first != "ok") {
+                for (char& ch : first)
+                    if (ch == '\n' || ch == '\r') ch = ' ';
                 throw InputError(fmt::format("the record is damaged (SQLite's check says: {}); restore it from a backup "
                                              "or an export",
                                              first.substr(0, 200)),
                                  path);
+            }
         }
         std::int64_t app = 0, tables = 0;
         {
@@ -234,7 +297,7 @@ sqlite3* open_checked(const std::string& path, bool write, int migrate_version) 
                                          version, record_schema_version),
                              path);
         if (write) {
-            detail::exec(db, "PRAGMA journal_mode = WAL");
+            detail::exec(db, fresh ? "PRAGMA journal_mode = DELETE" : "PRAGMA journal_mode = WAL");
             detail::exec(db, "PRAGMA synchronous = FULL");
             if (version < migrate_version) migrate_to(db, migrate_version);
         } else if (version == 0) {
@@ -268,15 +331,57 @@ Record::Record(const std::string& path, Mode mode) : path_(path), impl_(std::mak
     if (std::filesystem::is_directory(path, ec)) throw InputError("is a directory, not a record file", path);
     if (mode == Mode::read_only) {
         if (!std::filesystem::exists(path, ec)) return;  // an empty record, nothing created
-        impl_->db = open_checked(path, false, 0);  // nullptr for an empty file
+        impl_->db = open_checked(path, false, 0);
+        impl_->version = impl_->db ? user_version(impl_->db) : 0;
         return;
     }
-    const auto parent = std::filesystem::path(path).parent_path();
-    if (!parent.empty()) {
-        std::filesystem::create_directories(parent, ec);
-        if (ec) throw InputError(fmt::format("cannot create the directory {}: {}", parent.string(), ec.message()), path);
+    if (std::filesystem::exists(path, ec)) {
+        impl_->db = open_checked(path, true, record_schema_version);
+        impl_->version = user_version(impl_->db);
+        return;
     }
-    impl_->db = open_checked(path, true, record_schema_version);
+    // A new record is built under a temporary name beside the target and published (hard-linked into
+    // place) only when its first transaction commits: a refused command, or a kill, never leaves a
+    // record behind, let alone an empty one.
+    const auto target = std::filesystem::path(path);
+    const auto parent = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
+    std::filesystem::create_directories(parent, ec);
+    if (ec) throw InputError(fmt::format("cannot create the directory {}: {}", parent.string(), ec.message()), path);
+    // Creators of the same new record take turns: the loser of the race finds the record made and opens
+    // it like any other.
+    impl_->dir_lock = ::open(parent.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (impl_->dir_lock < 0 || ::flock(impl_->dir_lock, LOCK_EX) != 0)
+        throw InputError(fmt::format("cannot lock the directory {}: {}", parent.string(), std::strerror(errno)), path);
+    if (std::filesystem::exists(path, ec)) {
+        impl_->unlock();
+        impl_->db = open_checked(path, true, record_schema_version);
+        impl_->version = user_version(impl_->db);
+        return;
+    }
+    std::string tmpl = (parent / ("." + target.filename().string() + ".new-XXXXXX")).string();
+    const int fd = ::mkstemp(tmpl.data());
+    if (fd < 0) throw InputError(fmt::format("cannot create a file in {}: {}", parent.string(), std::strerror(errno)), path);
+    ::close(fd);
+    impl_->pending_temp = tmpl;
+    impl_->db = open_checked(tmpl, true, record_schema_version, true);
+    impl_->version = user_version(impl_->db);
+}
+
+void Record::publish_pending() {
+    const std::string temp = impl_->pending_temp;
+    impl_->close();
+    const int rc = ::link(temp.c_str(), path_.c_str());
+    const int err = errno;
+    ::unlink(temp.c_str());
+    impl_->pending_temp.clear();
+    impl_->unlock();
+    if (rc != 0)
+        throw std::runtime_error(fmt::format("{}: cannot create the record: {}{}", path_, std::strerror(err),
+                                             err == EEXIST ? " (another program created it meanwhile: run the command "
+                                                             "again)"
+                                                           : ""));
+    impl_->db = open_checked(path_, true, record_schema_version);
+    impl_->version = user_version(impl_->db);
 }
 
 Record::~Record() = default;
@@ -293,6 +398,18 @@ Record::Transaction::~Transaction() {
 void Record::Transaction::commit() {
     detail::exec(r_->impl_->db, "COMMIT");
     done_ = true;
+    if (!r_->impl_->pending_temp.empty()) r_->publish_pending();
+}
+
+Record::Snapshot::Snapshot(const Record& r) : db_(r.impl_->db) {
+    // A deferred transaction: the first read fixes the snapshot; nothing is locked for writers (WAL).
+    if (db_ && sqlite3_get_autocommit(db_)) {
+        detail::exec(db_, "BEGIN");
+        open_ = true;
+    }
+}
+Record::Snapshot::~Snapshot() {
+    if (open_) sqlite3_exec(db_, "COMMIT", nullptr, nullptr, nullptr);
 }
 
 // ---------------------------------------------------------------------------------------------------
@@ -421,7 +538,21 @@ Compass Record::find_compass(std::int64_t vessel_id, const std::string& key) con
 // Adjustments and actualizations.
 
 namespace {
+/// "YYYY-MM-DDTHH:MM:SSZ", as now_utc() writes it (imports are checked against it).
+void check_stamp(const std::string& software_version, const std::string& recorded_utc) {
+    if (!software_version.empty()) check_text(software_version, "software_version", 40, false);
+    if (recorded_utc.empty()) return;
+    int h = 0, m = 0, sec = 0;
+    char tail = 0;
+    if (recorded_utc.size() != 20 || recorded_utc[10] != 'T' || recorded_utc[19] != 'Z' ||
+        std::sscanf(recorded_utc.c_str() + 11, "%2d:%2d:%2d%c", &h, &m, &sec, &tail) != 4 || tail != 'Z' || h > 23 ||
+        m > 59 || sec > 60)
+        throw InputError("must be a UTC time YYYY-MM-DDTHH:MM:SSZ", {}, 0, "recorded_utc");
+    check_date(recorded_utc.substr(0, 10), "recorded_utc");
+}
+
 void validate(const Adjustment& a) {
+    check_stamp(a.software_version, a.recorded_utc);
     check_date(a.date, "date");
     check_text(a.place, "place", max_name, false);
     check_text(a.adjuster, "adjuster", max_name, false);
@@ -462,6 +593,7 @@ void validate(const Adjustment& a) {
 }
 
 void validate(const Actualization& a) {
+    check_stamp(a.software_version, a.recorded_utc);
     check_date(a.date, "date");
     if (a.latitude && !(std::fabs(*a.latitude) <= 90.0)) throw InputError("must be within ±90°", {}, 0, "latitude");
     if (a.longitude && !(std::fabs(*a.longitude) <= 180.0)) throw InputError("must be within ±180°", {}, 0, "longitude");
@@ -515,11 +647,12 @@ Adjustment read_adjustment(const Stmt& s) {
     return a;
 }
 
-void load_details(sqlite3* db, Adjustment& a) {
+void load_details(sqlite3* db, int version, Adjustment& a) {
     Stmt o(db, "SELECT compass_course, deviation, hk_ratio, source, note, fitted, residual FROM observation "
                "WHERE adjustment_id = ? ORDER BY seq");
     o.bind(1, a.id);
     while (o.step()) a.observations.push_back({o.real(0), o.real(1), o.opt_real(2), o.text(3), o.text(4), o.real(5), o.real(6)});
+    if (version < 2) return;  // version 1 kept the corrector state as free text only
     Stmt c(db, "SELECT kind, count, side, position, note FROM corrector WHERE adjustment_id = ? ORDER BY seq");
     c.bind(1, a.id);
     while (c.step()) a.correctors.push_back({c.text(0), c.opt_int(1), c.text(2), c.text(3), c.text(4)});
@@ -570,6 +703,7 @@ std::int64_t Record::add_adjustment(Adjustment a) {
     if (a.uid.empty()) a.uid = new_uid();
     if (a.software_version.empty()) a.software_version = version_string;
     if (a.recorded_utc.empty()) a.recorded_utc = now_utc();
+    Savepoint sp(db, "add_adjustment");
     Stmt s(db, fmt::format("INSERT INTO adjustment (uid, compass_id, date, place, latitude, longitude, adjuster, h_nt, "
                            "z_nt, a, b, c, d, e, se_a, se_b, se_c, se_d, se_e, lambda, lambda_mean, lambda_se, m, n, u, "
                            "v, residual_rms, sigma, correctors_text, note, source, observation_count, software_version, "
@@ -602,6 +736,7 @@ std::int64_t Record::add_adjustment(Adjustment a) {
         c.bind(6, cs.position).bind(7, cs.note);
         c.run();
     }
+    sp.release();
     return id;
 }
 
@@ -611,7 +746,7 @@ std::vector<Adjustment> Record::adjustments(std::int64_t compass_id) const {
     Stmt s(impl_->db, fmt::format("SELECT {} FROM adjustment WHERE compass_id = ? ORDER BY date, id", adjustment_columns));
     s.bind(1, compass_id);
     while (s.step()) out.push_back(read_adjustment(s));
-    for (auto& a : out) load_details(impl_->db, a);
+    for (auto& a : out) load_details(impl_->db, impl_->version, a);
     return out;
 }
 
@@ -622,7 +757,7 @@ std::optional<Adjustment> Record::latest_adjustment(std::int64_t compass_id) con
     s.bind(1, compass_id);
     if (!s.step()) return std::nullopt;
     Adjustment a = read_adjustment(s);
-    load_details(impl_->db, a);
+    load_details(impl_->db, impl_->version, a);
     return a;
 }
 
@@ -632,6 +767,7 @@ std::int64_t Record::add_actualization(Actualization a) {
     if (a.uid.empty()) a.uid = new_uid();
     if (a.software_version.empty()) a.software_version = version_string;
     if (a.recorded_utc.empty()) a.recorded_utc = now_utc();
+    Savepoint sp(db, "add_actualization");
     {
         Stmt q(db, "SELECT compass_id, date FROM adjustment WHERE uid = ?");
         q.bind(1, a.adjustment_uid);
@@ -655,7 +791,9 @@ std::int64_t Record::add_actualization(Actualization a) {
     s.add(a.m_dC).add(a.observer).add(a.corrector_moves).add(a.note);
     s.add(a.software_version).add(a.recorded_utc);
     s.run();
-    return sqlite3_last_insert_rowid(db);
+    const std::int64_t id = sqlite3_last_insert_rowid(db);
+    sp.release();
+    return id;
 }
 
 std::vector<Actualization> Record::actualizations(std::int64_t compass_id) const {

@@ -241,6 +241,7 @@ Actualization read_actualization(const Reader& r, const json& j) {
 }  // namespace
 
 std::string Record::export_json(std::optional<std::int64_t> vessel_id) const {
+    const Snapshot snapshot(*this);  // one consistent state, whatever writers do meanwhile
     json vs = json::array();
     bool found = !vessel_id;
     for (const Vessel& v : vessels()) {
@@ -338,12 +339,21 @@ int Record::import_json(const std::string& text, const std::string& source) {
     for (std::size_t i = 0; i < in.size(); ++i) {
         auto& v = in[i];
         const std::string where = fmt::format("vessels[{}]", i);
+        // Duplicates first, with their own message; any other fault of the vessel is reported as it is.
+        for (const Vessel& existing : vessels()) {
+            const bool same_imo = !v.v.imo.empty() && valid_imo(v.v.imo) && existing.imo == normalize_imo(v.v.imo);
+            const bool same_name = v.v.imo.empty() && existing.imo.empty() && existing.name == v.v.name;
+            if (same_imo || same_name)
+                throw InputError(fmt::format("\"{}\"{} is in the record already (as #{}): import refuses duplicates; "
+                                             "nothing was imported",
+                                             v.v.name.substr(0, 60), same_imo ? " IMO " + existing.imo : "", existing.id),
+                                 source, 0, where + (same_imo ? ".imo" : ".name"));
+        }
         std::int64_t vid = 0;
         try {
             vid = add_vessel(v.v);
         } catch (const InputError& e) {
-            throw InputError(fmt::format("{} (the vessel is in the record already: import refuses duplicates)", e.reason()),
-                             source, 0, where + "." + (e.field().empty() ? "name" : e.field()));
+            throw InputError(e.reason(), source, 0, where + "." + (e.field().empty() ? "name" : e.field()));
         }
         for (std::size_t k = 0; k < v.cs.size(); ++k) {
             auto& c = v.cs[k];

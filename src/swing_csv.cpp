@@ -23,16 +23,49 @@ std::string_view trim(std::string_view s) {
     return s;
 }
 
-std::vector<std::string_view> split(std::string_view line) {
-    std::vector<std::string_view> out;
-    std::size_t start = 0;
+/// Splits a CSV line (RFC 4180 quoting: a field in double quotes may hold commas, "" is one quote).
+/// Throws InputError for an unterminated quote.
+std::vector<std::string> split(std::string_view line) {
+    std::vector<std::string> out;
+    std::size_t i = 0;
     for (;;) {
-        const std::size_t comma = line.find(',', start);
-        out.push_back(trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
-        if (comma == std::string_view::npos) break;
-        start = comma + 1;
+        while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+        std::string field;
+        if (i < line.size() && line[i] == '"') {
+            ++i;
+            for (;;) {
+                if (i >= line.size()) throw InputError("a quoted field is not closed");
+                if (line[i] == '"') {
+                    if (i + 1 < line.size() && line[i + 1] == '"') {
+                        field += '"';
+                        i += 2;
+                        continue;
+                    }
+                    ++i;
+                    break;
+                }
+                field += line[i++];
+            }
+            while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+            if (i < line.size() && line[i] != ',') throw InputError("text after a closing quote");
+        } else {
+            const std::size_t comma = line.find(',', i);
+            field = std::string(trim(line.substr(i, comma == std::string_view::npos ? std::string_view::npos : comma - i)));
+            i = comma == std::string_view::npos ? line.size() : comma;
+        }
+        out.push_back(std::move(field));
+        if (i >= line.size()) break;
+        ++i;  // the comma
     }
     return out;
+}
+
+/// A field for CSV output: quoted when it holds a comma, a quote or leading/trailing blanks.
+std::string csv_field(const std::string& f) {
+    if (f.find_first_of(",\"") == std::string::npos && (f.empty() || (f.front() != ' ' && f.back() != ' '))) return f;
+    std::string q = "\"";
+    for (char c : f) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
 }
 
 std::string shown(std::string_view s) {
@@ -72,6 +105,9 @@ std::vector<Observation> read_swing_csv(std::istream& in, const std::string& sou
             throw InputError(fmt::format("line longer than {} bytes: this is not a swing file", swing_csv_max_line),
                              source, line_no);
         std::string_view line(buf.data(), got > 0 && !in.eof() ? got - 1 : got);  // without the '\n'
+        if (line.size() > swing_csv_max_line)
+            throw InputError(fmt::format("line longer than {} bytes: this is not a swing file", swing_csv_max_line),
+                             source, line_no);
         if (line.find('\0') != std::string_view::npos)
             throw InputError("NUL byte in the line: this is not a text file", source, line_no);
         if (line_no == 1 && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);
@@ -82,12 +118,17 @@ std::vector<Observation> read_swing_csv(std::istream& in, const std::string& sou
             if (last) break;
             continue;
         }
-        const auto fields = split(line);
+        std::vector<std::string> fields;
+        try {
+            fields = split(line);
+        } catch (const InputError& e) {
+            throw e.with_context(source, line_no, "");
+        }
         if (!header_seen) {
             header_seen = true;
             bool has_kk = false, has_dev = false;
-            for (auto f : fields) {
-                std::string name(f);
+            for (const auto& f : fields) {
+                std::string name = f;
                 std::transform(name.begin(), name.end(), name.begin(), [](unsigned char ch) { return std::tolower(ch); });
                 Column col;
                 if (name == "compass_course") col = Column::compass_course, has_kk = true;
@@ -125,7 +166,7 @@ std::vector<Observation> read_swing_csv(std::istream& in, const std::string& sou
         Observation o;
         o.line = line_no;
         for (std::size_t i = 0; i < fields.size(); ++i) {
-            const auto f = fields[i];
+            const std::string_view f = fields[i];
             try {
                 switch (columns[i]) {
                     case Column::compass_course:
@@ -179,10 +220,15 @@ std::string plain(double v) {
 
 void write_swing_csv(std::ostream& out, const std::vector<Observation>& obs) {
     const bool hk = std::any_of(obs.begin(), obs.end(), [](const Observation& o) { return o.has_hk_ratio; });
-    out << (hk ? "compass_course,deviation,hk_ratio\n" : "compass_course,deviation\n");
+    const bool src = std::any_of(obs.begin(), obs.end(), [](const Observation& o) { return !o.source.empty(); });
+    const bool note = std::any_of(obs.begin(), obs.end(), [](const Observation& o) { return !o.note.empty(); });
+    out << "compass_course,deviation" << (hk ? ",hk_ratio" : "") << (src ? ",source" : "") << (note ? ",note" : "")
+        << '\n';
     for (const auto& o : obs) {
         out << plain(o.compass_course_deg) << ',' << plain(o.deviation_deg);
         if (hk) out << ',' << (o.has_hk_ratio ? plain(o.hk_ratio) : std::string());
+        if (src) out << ',' << csv_field(o.source);
+        if (note) out << ',' << csv_field(o.note);
         out << '\n';
     }
 }

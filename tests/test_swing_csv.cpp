@@ -107,6 +107,28 @@ TEST(SwingCsv, ReadsEverythingAFriendlyFileMayContain) {
         }
         EXPECT_EQ(obs[i].line, want[i].line);
     }
+    EXPECT_EQ(obs[0].note, "first light");  // the note column is kept with the observation
+    EXPECT_EQ(obs[1].note, "");
+    EXPECT_EQ(obs[3].note, "y");
+}
+
+TEST(SwingCsv, KeepsTheSourceColumn) {
+    const auto obs = read("compass_course,deviation,source,note\n000,1.5E,leading line,swung at dawn\n090,2W,sun,\n");
+    ASSERT_EQ(obs.size(), 2u);
+    EXPECT_EQ(obs[0].source, "leading line");
+    EXPECT_EQ(obs[0].note, "swung at dawn");
+    EXPECT_EQ(obs[1].source, "sun");
+    EXPECT_EQ(obs[1].note, "");
+    expect_refused("compass_course,deviation,source,source\n0,1,a,b\n", 1, "", "twice");
+}
+
+TEST(SwingCsv, ByteOrderMarkBeforeTheHeader) {
+    const auto obs = read("\xEF\xBB\xBF" "compass_course,deviation\r\n045,1.5E\r\n");
+    ASSERT_EQ(obs.size(), 1u);
+    EXPECT_EQ(obs[0].compass_course_deg, 45.0);
+    EXPECT_EQ(obs[0].line, 2);
+    // Only at the very start: a BOM on a later line is text where a number belongs.
+    expect_refused("compass_course,deviation\n\xEF\xBB\xBF" "045,1.5E\n", 2, "compass_course");
 }
 
 TEST(SwingCsv, HeaderWithoutHkRatio) {
@@ -206,10 +228,6 @@ TEST(SwingCsv, RefusesAHugeLineQuickly) {
 }
 
 TEST(SwingCsv, RefusesALineOneByteOverTheMaximum) {
-    GTEST_SKIP() << "BUG: read_swing_csv accepts a line of 4097 bytes (swing_csv_max_line + 1): the getline "
-                    "buffer of max_line + 2 bytes holds 4097 characters without failing, so only lines of "
-                    "4098 bytes or more are refused, though swing_csv.hpp promises to refuse any line longer "
-                    "than 4096 bytes";
     const std::string line = "0,1" + std::string(binnacle::swing_csv_max_line - 2, ' ');
     ASSERT_EQ(line.size(), 4097u);
     expect_refused("compass_course,deviation\n" + line + "\n", 2, "", "longer than 4096");
@@ -235,6 +253,15 @@ TEST(SwingCsv, RefusesMoreThanTheMaximumNumberOfRows) {
 // ---------------------------------------------------------------------------------------------------------
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+Observation ob(double kk, double dev, double hk = 0, bool has_hk = false) {
+    Observation o;
+    o.compass_course_deg = kk;
+    o.deviation_deg = dev;
+    o.hk_ratio = hk;
+    o.has_hk_ratio = has_hk;
+    return o;
+}
 
 std::string write(const std::vector<Observation>& obs) {
     std::ostringstream out;
@@ -283,10 +310,10 @@ TEST(SwingCsv, AwkwardValuesRoundTrip) {
                                   std::nextafter(3.5, 4.0), 0.0001000000000000001};
     const std::vector<double> tiny{1e-5, -3e-7, 7.0167e-15, -1.2345678901234567e-12, 5e-21, 1e-300};
     std::vector<Observation> obs;
-    for (double v : big) obs.push_back({0, v, 1.0 + std::fabs(v) / 1000, true, 0});
-    for (double v : tiny) obs.push_back({0, v, 1.0, true, 0});
-    obs.push_back({359.99999999999994, 0.0, 0.97, true, 0});
-    obs.push_back({1e-5, -0.0, 9.999999999999998, true, 0});
+    for (double v : big) obs.push_back(ob(0, v, 1.0 + std::fabs(v) / 1000, true));
+    for (double v : tiny) obs.push_back(ob(0, v, 1.0, true));
+    obs.push_back(ob(359.99999999999994, 0.0, 0.97, true));
+    obs.push_back(ob(1e-5, -0.0, 9.999999999999998, true));
     const auto back = read(write(obs));
     ASSERT_EQ(back.size(), obs.size());
     for (std::size_t i = 0; i < big.size(); ++i) {
@@ -309,7 +336,7 @@ TEST(SwingCsv, AwkwardValuesRoundTrip) {
 }
 
 TEST(SwingCsv, WritesHkRatioOnlyWhenObserved) {
-    std::vector<Observation> obs{{0, 1.5, 0, false, 0}, {90, -2, 0, false, 0}};
+    std::vector<Observation> obs{ob(0, 1.5), ob(90, -2)};
     EXPECT_EQ(write(obs), "compass_course,deviation\n0,1.5\n90,-2\n");
     obs[1].has_hk_ratio = true;
     obs[1].hk_ratio = 0.98;

@@ -116,9 +116,6 @@ TEST(Table, RefusesStepsThatDoNotDivideTheCircle) {
 }
 
 TEST(Table, RefusesAStepTooSmallForATable) {
-    GTEST_SKIP() << "BUG: deviation_table has no lower bound on the step: 360/1e-7 = 3.6e9 rows overflows the "
-                    "int row count (undefined behaviour) and throws std::length_error from vector::reserve, not "
-                    "InputError; a step of 1e-5 would build 36 million rows";
     const Coefficients c{0.01, 0.05, -0.03, 0.02, 0.005};
     EXPECT_THROW((void)binnacle::deviation_table(c, 1e-7), InputError);
     EXPECT_THROW((void)binnacle::deviation_table(c, 1e-300), InputError);

@@ -323,6 +323,7 @@ Runner add_history(CLI::App& app) {
     describe(*cmd, "  binnacle history --vessel 9074729\n  binnacle history --vessel 9074729 --compass standard --json\n");
     return [o]() {
         const Record r(record_path(o->db), Record::Mode::read_only);
+        const Record::Snapshot snapshot(r);
         const Vessel v = r.find_vessel(o->vessel);
         std::vector<Compass> cs;
         if (o->compass.empty()) cs = r.compasses(v.id);
@@ -464,6 +465,7 @@ Runner add_status(CLI::App& app) {
         StatusOptions so = o->s;
         so.today_days = o->date.empty() ? today_days() : days_from_iso_date(o->date, "--date");
         const Record r(record_path(o->db), Record::Mode::read_only);
+        const Record::Snapshot snapshot(r);
         const Vessel v = r.find_vessel(o->vessel);
         const auto st = record_status(r, v.id, so);
         if (o->json) {

@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+struct sqlite3;  // SQLite's connection, kept opaque
+
 namespace binnacle {
 
 /// The schema version this build writes (and migrates older files to).
@@ -148,6 +150,20 @@ public:
         bool done_ = false;
     };
 
+    /// A consistent read: everything read while a Snapshot lives sees one state of the record, whatever
+    /// writers commit meanwhile (WAL readers do not block writers).
+    class Snapshot {
+    public:
+        explicit Snapshot(const Record& r);
+        ~Snapshot();
+        Snapshot(const Snapshot&) = delete;
+        Snapshot& operator=(const Snapshot&) = delete;
+
+    private:
+        ::sqlite3* db_;
+        bool open_ = false;
+    };
+
     std::int64_t add_vessel(const Vessel& v);
     std::vector<Vessel> vessels() const;
     /// By id ("#3" or "3"), IMO number or exact name; throws InputError naming `key` if none or ambiguous.
@@ -158,7 +174,9 @@ public:
     /// By name or id within the vessel; with an empty key, the vessel's only compass (or its standard one).
     Compass find_compass(std::int64_t vessel_id, const std::string& key) const;
 
-    std::int64_t add_adjustment(Adjustment a);  ///< assigns uid if empty
+    /// Adds the adjustment with its observations and correctors, all or nothing (a savepoint), inside the
+    /// caller's transaction if there is one. Assigns uid if empty.
+    std::int64_t add_adjustment(Adjustment a);
     std::vector<Adjustment> adjustments(std::int64_t compass_id) const;  ///< oldest first, with observations
     std::optional<Adjustment> latest_adjustment(std::int64_t compass_id) const;
 
@@ -175,6 +193,7 @@ public:
     struct Impl;
 
 private:
+    void publish_pending();
     std::string path_;
     std::unique_ptr<Impl> impl_;
 };

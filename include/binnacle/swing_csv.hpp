@@ -8,7 +8,8 @@
 // Columns by header name, in any order: compass_course and deviation are required, hk_ratio (H_k/H,
 // dimensionless) is optional and may be empty on some lines; source (how δ was found) and note (free
 // text) are optional and kept with the observation.
-// Courses accept 045, 45.5, 45°30', NE; deviations 3.5, -2, 3.5E, 2W, 3°30'E. A UTF-8 byte-order mark
+// Fields may be quoted as in RFC 4180 ("a, b" holds a comma; "" is a quote). Courses accept 045, 45.5,
+// 45°30', NE; deviations 3.5, -2, 3.5E, 2W, 3°30'E. A UTF-8 byte-order mark
 // and CR LF line ends are accepted. Anything else is refused with an InputError naming the line and field:
 // a missing or unknown column, a wrong number of fields, text where a number belongs, NaN or infinity,
 // a line longer than 4096 bytes, more than 100 000 observations, an empty file.
@@ -31,7 +32,7 @@ std::vector<Observation> read_swing_csv(std::istream& in, const std::string& sou
 /// Writes a swing in the same format, each value in the shortest text that reads back to the same double
 /// (so a simulated swing round-trips exactly), never in exponent notation: a value that would need one
 /// (below about 1e-4) is written fixed to 20 decimals, exact to 1e-20. hk_ratio is written when any
-/// observation has it.
+/// observation has it, source and note when any observation has them (quoted where needed).
 void write_swing_csv(std::ostream& out, const std::vector<Observation>& observations);
 
 }  // namespace binnacle

@@ -6,7 +6,7 @@
 //      m_ΔB² = m_δ² sin²KK + (ε_Hk² + ε_H² + ε_λ²) cos²KK,  m_ΔC² = m_δ² cos²KK + (…) sin²KK,
 //    evaluated by hand for the seed's Fig. 1 (m_δ = 0.5°, 1 % each): 0.01 rad = 0.5729577951°,
 //      m_ΔB(000°) = √3 · 0.5729578° = 0.9923920118°, m_ΔB(090°) = 0.5°, m_ΔB(045°) = √((0.25 + 0.984843)/2)° =
-//      0.7857613839°, and m_ΔB² + m_ΔC² = 0.25 + 3·0.5729578² = 1.2348425 deg² on every course;
+//      0.7857613839°, and m_ΔB² + m_ΔC² = 0.25 + 3·0.5729578² = 1.2348419 deg² (RSS 1.1112344°) on every course;
 //  * an independent Monte Carlo: noisy simulator observations run through actualize();
 //  * finite differences of actualize() on simulator data (actualize itself is refereed by the simulator in
 //    test_actualize.cpp).
@@ -90,7 +90,7 @@ TEST(Accuracy, IdealCompassReproducesTheSeedsFigure1) {
         EXPECT_NEAR(a.m_dB, std::sqrt(0.25 * s * s + bracket * c * c), 1e-12) << i;
         EXPECT_NEAR(a.m_dC, std::sqrt(0.25 * c * c + bracket * s * s), 1e-12) << i;
         EXPECT_NEAR(a.m_dB * a.m_dB + a.m_dC * a.m_dC, 0.25 + bracket, 1e-12) << i;
-        EXPECT_NEAR(std::sqrt(a.m_dB * a.m_dB + a.m_dC * a.m_dC), 1.1112346148, 1e-9) << i;
+        EXPECT_NEAR(std::sqrt(a.m_dB * a.m_dB + a.m_dC * a.m_dC), 1.1112344059664114, 1e-12) << i;
         EXPECT_NEAR(a.m_dB_eq16, a.m_dB, 1e-12) << i;
         EXPECT_NEAR(a.m_dC_eq16, a.m_dC, 1e-12) << i;
         EXPECT_NEAR(a.m_dB_eq17, a.m_dB, 1e-12) << i;
@@ -105,6 +105,23 @@ TEST(Accuracy, IdealCompassReproducesTheSeedsFigure1) {
         EXPECT_GT(curve[i].m_dC, curve[i - 1].m_dC) << i;
         EXPECT_GT(curve[i + 18].m_dB, curve[i + 17].m_dB) << i;
     }
+}
+
+TEST(Accuracy, Eq16KeepsTheRatioHkOverLambdaH) {
+    // The ideal table, but the compass observed with δ = 0 and H_k/H = 0.95 on 000° (a ship with B = −0.05
+    // there: sin δ = B sin 0 = 0, H_k/λH = 1 + B). Eq. (16)'s bracket is (H_k/λH)²(ε_Hk² + ε_H² + ε_λ²), so by
+    // hand m_ΔB(eq16) = 0.95 · √3 · 0.5729578° = 0.9427724111712643°, which is also the general form here
+    // (δ = 0, A = D = E = 0); eq. (17) drops the ratio: 0.9923920117592256°.
+    const auto a = binnacle::accuracy_for(kIdeal, {0, 0, 0.95}, kSeedErrors);
+    EXPECT_NEAR(a.m_dB_eq16, 0.9427724111712643, 1e-12);
+    EXPECT_NEAR(a.m_dB, 0.9427724111712643, 1e-12);
+    EXPECT_NEAR(a.m_dB_eq17, 0.9923920117592256, 1e-12);
+    EXPECT_NEAR(a.m_dC_eq16, 0.5, 1e-12);
+    const auto b = binnacle::accuracy_for(kIdeal, {90, 0, 0.95}, kSeedErrors);
+    EXPECT_NEAR(b.m_dC_eq16, 0.9427724111712643, 1e-12);
+    EXPECT_NEAR(b.m_dC, 0.9427724111712643, 1e-12);
+    EXPECT_NEAR(b.m_dC_eq17, 0.9923920117592256, 1e-12);
+    EXPECT_NEAR(b.m_dB_eq16, 0.5, 1e-12);
 }
 
 TEST(Accuracy, CurveStepsAndHostileInput) {
@@ -140,20 +157,22 @@ TEST(Accuracy, OnCourseIsTheObservationOfTheTablesShip) {
 }
 
 TEST(Accuracy, SeedFormsDifferSlightlyForARealShip) {
+    // The seed's forms drop δ, A, D, E from the derivatives: a few per cent for the example ship (δ up to
+    // about 3°), more for the rough one (δ up to about 16°, D about 6°), never exact.
     for (const Ship& s : ships()) {
-        double largest = 0;
+        const double limit = std::string(s.name) == "example" ? 0.1 : 0.5;
+        double largest = 0, largest_rel = 0;
         for (double kk = 0; kk < 360; kk += 15) {
             const auto a = binnacle::accuracy_on_course(s.table(), kk, kSeedErrors);
-            for (double f : {a.m_dB_eq16, a.m_dB_eq17}) {
-                EXPECT_LT(std::fabs(f - a.m_dB), 0.2 * a.m_dB) << s.name << " " << kk;
-                largest = std::max(largest, std::fabs(f - a.m_dB));
-            }
-            for (double f : {a.m_dC_eq16, a.m_dC_eq17}) {
-                EXPECT_LT(std::fabs(f - a.m_dC), 0.2 * a.m_dC) << s.name << " " << kk;
-                largest = std::max(largest, std::fabs(f - a.m_dC));
+            for (auto [seed, general] : {std::pair{a.m_dB_eq16, a.m_dB}, std::pair{a.m_dB_eq17, a.m_dB},
+                                         std::pair{a.m_dC_eq16, a.m_dC}, std::pair{a.m_dC_eq17, a.m_dC}}) {
+                largest = std::max(largest, std::fabs(seed - general));
+                largest_rel = std::max(largest_rel, std::fabs(seed - general) / general);
             }
         }
         EXPECT_GT(largest, 1e-3) << s.name << ": the seed's forms should not be exact for a real ship";
+        EXPECT_LT(largest_rel, limit) << s.name;
+        RecordProperty(std::string(s.name) + "_largest_relative_difference", std::to_string(largest_rel));
     }
 }
 
@@ -237,7 +256,9 @@ TEST(Accuracy, MonteCarloIsDeterministicWhateverTheThreads) {
     for (std::size_t i = 0; i < seen.size(); ++i) {
         EXPECT_GT(seen[i], 0.0);
         EXPECT_LE(seen[i], 1.0);
-        if (i) EXPECT_GE(seen[i], seen[i - 1]);
+        if (i > 0) {
+            EXPECT_GE(seen[i], seen[i - 1]);
+        }
     }
 }
 
@@ -358,16 +379,25 @@ TEST(Accuracy, LambdaErrorForTarget) {
     const auto l3 = binnacle::lambda_error_for_target(kIdeal, f, 0.5);
     ASSERT_TRUE(l3.has_value());
     EXPECT_NEAR(*l3, std::sqrt(0.008726646259971648 * 0.008726646259971648 - 2 * 0.005 * 0.005), 1e-9);
-    // For a real ship the answer is what makes the worst course just reach the target.
-    const Ship s = ships()[0];
-    const auto lr = binnacle::lambda_error_for_target(s.table(), {0, 0, 0, 0, {}}, 0.5);
-    ASSERT_TRUE(lr.has_value());
-    double worst = 0;
-    for (int i = 0; i < 3600; ++i) {
-        const auto a = binnacle::accuracy_on_course(s.table(), i * 0.1, {0, 0, 0, *lr, {}});
-        worst = std::max({worst, a.m_dB, a.m_dC});
+    // For a real ship the answer is what makes the worst course just reach the target. The example ship's
+    // worst course is set by B; a ship with a large C (H_k/H largest near 080°, where |sin KK| ≈ 1) by C.
+    Ship c_heavy{{-0.1, 0.0, 0.0, 0.0, -0.1, 0.0, 0, 0}, {15000, 45000}, "C-heavy"};
+    c_heavy.ship.P = deg_to_rad(2) * c_heavy.ship.lambda() * c_heavy.field.H;
+    c_heavy.ship.Q = deg_to_rad(-10) * c_heavy.ship.lambda() * c_heavy.field.H;
+    for (const Ship& s : {ships()[0], ships()[1], c_heavy}) {
+        const auto lr = binnacle::lambda_error_for_target(s.table(), {0, 0, 0, 0, {}}, 0.5);
+        ASSERT_TRUE(lr.has_value()) << s.name;
+        double worst_B = 0, worst_C = 0;
+        for (int i = 0; i < 3600; ++i) {
+            const auto a = binnacle::accuracy_on_course(s.table(), i * 0.1, {0, 0, 0, *lr, {}});
+            worst_B = std::max(worst_B, a.m_dB);
+            worst_C = std::max(worst_C, a.m_dC);
+        }
+        EXPECT_NEAR(std::max(worst_B, worst_C), 0.5, 1e-9) << s.name;
+        if (std::string(s.name) == "C-heavy") {
+            EXPECT_GT(worst_C, worst_B) << "the C side should bind here";
+        }
     }
-    EXPECT_NEAR(worst, 0.5, 1e-9);
 }
 
 TEST(Accuracy, BestCoursesOfTheIdealCompass) {

@@ -8,6 +8,7 @@
 // the readings it predicts for the heading held (target, after_B) must be what the simulator shows for the
 // corrected ships on that magnetic course. Nothing here re-types eqs. (3), (6) or (8).
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -27,6 +28,8 @@ using binnacle::PoissonShip;
 using binnacle::rad_to_deg;
 using binnacle::SingleCourseObservation;
 using binnacle::SingleCourseSolution;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// a − b in degrees, reduced to (−180, 180].
 double deg_diff(double a, double b) { return binnacle::wrap_180(a - b); }
@@ -97,6 +100,13 @@ bool check_case(const Case& k, const std::string& where) {
     const double K = deg_to_rad(k.kk_deg);
     EXPECT_NEAR(s.delta1, now.B * std::sin(K) + now.C * std::cos(K), 1e-9);
     EXPECT_NEAR(s.delta2, now.B * std::cos(K) - now.C * std::sin(K), 1e-9);
+    // The bare solution in radians, without checks: the same.
+    const binnacle::RestoredBC bare =
+        binnacle::restore_b_c(table.coefficients, table.lambda, K, obs_sim.deviation_rad, obs_sim.hk_ratio);
+    EXPECT_NEAR(bare.B, now.B, 1e-9);
+    EXPECT_NEAR(bare.C, now.C, 1e-9);
+    EXPECT_NEAR(bare.delta1, s.delta1, 1e-12);
+    EXPECT_NEAR(bare.delta2, s.delta2, 1e-12);
     // The heading held and the observation as given.
     const double theta_deg = rad_to_deg(obs_sim.magnetic_course_rad);
     EXPECT_NEAR(deg_diff(s.magnetic_course_deg, theta_deg), 0.0, 1e-9);
@@ -231,7 +241,7 @@ protected:
 TEST_F(ActualizeHostile, ValidInputIsAccepted) { EXPECT_NO_THROW((void)binnacle::actualize(table, obs)); }
 
 TEST_F(ActualizeHostile, BadLambda) {
-    for (double l : {0.0, -1.0, -1e-300, std::nan(""), INFINITY, -INFINITY}) {
+    for (double l : {0.0, -1.0, -1e-300, std::nan(""), kInf, -kInf}) {
         CompassTable t = table;
         t.lambda = l;
         EXPECT_THROW((void)binnacle::actualize(t, obs), binnacle::InputError) << "λ = " << l;
@@ -239,7 +249,7 @@ TEST_F(ActualizeHostile, BadLambda) {
 }
 
 TEST_F(ActualizeHostile, BadHkRatio) {
-    for (double r : {0.0, -0.951, std::nan(""), INFINITY}) {
+    for (double r : {0.0, -0.951, std::nan(""), kInf}) {
         SingleCourseObservation o = obs;
         o.hk_ratio = r;
         EXPECT_THROW((void)binnacle::actualize(table, o), binnacle::InputError) << "H_k/H = " << r;
@@ -247,7 +257,7 @@ TEST_F(ActualizeHostile, BadHkRatio) {
 }
 
 TEST_F(ActualizeHostile, BadDeviation) {
-    for (double d : {std::nan(""), INFINITY, -INFINITY}) {
+    for (double d : {std::nan(""), kInf, -kInf}) {
         SingleCourseObservation o = obs;
         o.deviation_deg = d;
         EXPECT_THROW((void)binnacle::actualize(table, o), binnacle::InputError) << "δ = " << d;
@@ -255,7 +265,7 @@ TEST_F(ActualizeHostile, BadDeviation) {
 }
 
 TEST_F(ActualizeHostile, BadCourse) {
-    for (double k : {-1.0, -1e-12, 360.0, 360.5, 720.0, std::nan(""), INFINITY}) {
+    for (double k : {-1.0, -1e-12, 360.0, 360.5, 720.0, std::nan(""), kInf}) {
         SingleCourseObservation o = obs;
         o.compass_course_deg = k;
         EXPECT_THROW((void)binnacle::actualize(table, o), binnacle::InputError) << "KK = " << k;

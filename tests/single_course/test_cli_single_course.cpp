@@ -57,7 +57,7 @@ std::string fixed(double v) {
     return std::string(buf, r.ptr);
 }
 
-struct Run {
+struct CliRun {
     std::string command;
     int status = -1;  ///< exit status, or −signal
     std::string out, err;
@@ -80,8 +80,8 @@ protected:
     }
 
     /// Runs binnacle with `args` in the temporary directory; stdin is /dev/null.
-    Run bn(const std::vector<std::string>& args) const {
-        Run r;
+    CliRun bn(const std::vector<std::string>& args) const {
+        CliRun r;
         r.command = "binnacle";
         for (const auto& a : args) r.command += " " + a;
         const fs::path out = dir_ / ".stdout", err = dir_ / ".stderr";
@@ -122,7 +122,7 @@ protected:
 
     /// bn(), expecting exit 0, an empty stderr and one JSON value on stdout.
     json bn_json(const std::vector<std::string>& args) const {
-        const Run r = bn(args);
+        const CliRun r = bn(args);
         EXPECT_EQ(r.status, 0) << r.describe();
         EXPECT_EQ(r.err, "") << r.describe();
         if (r.status != 0) return nullptr;
@@ -136,7 +136,7 @@ protected:
 
     /// Exit 2, nothing on stdout, exactly one line on stderr starting "binnacle: ".
     void expect_bad_input(const std::vector<std::string>& args) const {
-        const Run r = bn(args);
+        const CliRun r = bn(args);
         EXPECT_EQ(r.status, 2) << r.describe();
         EXPECT_EQ(r.out, "") << r.describe();
         EXPECT_EQ(r.err.rfind("binnacle: ", 0), 0u) << r.describe();
@@ -238,7 +238,7 @@ TEST_F(SingleCourseCli, ActualizeRestoresTheSimulatedShip) {
 }
 
 TEST_F(SingleCourseCli, ActualizeWithRecordEqualsCoefficientsAndLambda) {
-    const Run a = bn({"analyze", (fs::path(BINNACLE_EXAMPLES_DIR) / "swing.csv").string(), "--json"});
+    const CliRun a = bn({"analyze", (fs::path(BINNACLE_EXAMPLES_DIR) / "swing.csv").string(), "--json"});
     ASSERT_EQ(a.status, 0) << a.describe();
     spit(dir_ / "table.json", a.out);
     const json rec = json::parse(a.out);
@@ -291,7 +291,7 @@ TEST_F(SingleCourseCli, ActualizeDirectiveForceForms) {
 }
 
 TEST_F(SingleCourseCli, ActualizeTextReport) {
-    const Run r = bn(kSeedExample);
+    const CliRun r = bn(kSeedExample);
     EXPECT_EQ(r.status, 0) << r.describe();
     EXPECT_EQ(r.err, "") << r.describe();
     for (const char* s : {"Target reading", "fore-and-aft (B) magnets", "athwartship (C) magnets", "warning:"})
@@ -333,6 +333,9 @@ TEST_F(SingleCourseCli, ActualizeBadInput) {
         {"actualize", "--course", "045", "--deviation", "2.9E", "--lambda", "0.922", "--coefficients", c,
          "--hk-nt", "-16150", "--h-nt", "17500"},
         {"actualize", "--record", "no-such-file.json", "--course", "045", "--deviation", "2.9E", "--hk-ratio", "0.951"},
+        with(kSeedExample, {"--m-delta", "-1"}),
+        with(kSeedExample, {"--m-hk", "0.9"}),
+        with(kSeedExample, {"--no-such-option"}),
     };
     for (const auto& args : cases) {
         SCOPED_TRACE(::testing::PrintToString(args));
@@ -341,16 +344,13 @@ TEST_F(SingleCourseCli, ActualizeBadInput) {
 }
 
 TEST_F(SingleCourseCli, ActualizeErrorNamesTheOptionAsTyped) {
-    GTEST_SKIP() << "BUG: `binnacle actualize ... --hk-ratio 0` says \"binnacle: --hk_ratio: H_k/H must be a "
-                    "positive number\": the message names an option --hk_ratio that does not exist "
-                    "(apps/binnacle/single_course_inputs.cpp HkOptions::load builds \"--\" + InputError::field(), and "
-                    "the fields are snake_case: hk_ratio, deflector_ashore, period_aboard, hk_nT ...)";
+    // Regression: the message named a non-existent "--hk_ratio" (the InputError's snake_case field).
     for (const auto& [option, args] : std::vector<std::pair<std::string, std::vector<std::string>>>{
              {"--hk-ratio", {"--hk-ratio", "0"}},
              {"--deflector-ashore", {"--deflector-ashore", "0", "--deflector-aboard", "91"}},
              {"--period-aboard", {"--period-ashore", "12", "--period-aboard", "-1"}},
              {"--hk-nt", {"--hk-nt", "-5", "--h-nt", "17500"}}}) {
-        const Run r = bn(with({"actualize", "--course", "045", "--deviation", "2.9E", "--lambda", "0.922",
+        const CliRun r = bn(with({"actualize", "--course", "045", "--deviation", "2.9E", "--lambda", "0.922",
                                "--coefficients", "0,0,0,0,0"},
                               args));
         EXPECT_EQ(r.status, 2) << r.describe();
@@ -379,7 +379,7 @@ TEST_F(SingleCourseCli, AccuracyOneCourse) {
 }
 
 TEST_F(SingleCourseCli, AccuracyCurve) {
-    const Run r = bn({"accuracy", "--json"});
+    const CliRun r = bn({"accuracy", "--json"});
     ASSERT_EQ(r.status, 0) << r.describe();
     const json a = json::parse(r.out);
     ASSERT_TRUE(a.is_array());
@@ -391,13 +391,13 @@ TEST_F(SingleCourseCli, AccuracyCurve) {
     EXPECT_NEAR(num(a[18], "m_dB"), 0.5, 1e-12);  // 090°
     EXPECT_EQ(bn_json({"accuracy", "--step", "10", "--json"}).size(), 36u);
     // Text: a table and the best courses.
-    const Run t = bn({"accuracy"});
+    const CliRun t = bn({"accuracy"});
     EXPECT_EQ(t.status, 0) << t.describe();
     EXPECT_NE(t.out.find("Best courses"), std::string::npos) << t.describe();
 }
 
 TEST_F(SingleCourseCli, AccuracyPlot) {
-    const Run r = bn({"accuracy", "--plot", "f.svg"});
+    const CliRun r = bn({"accuracy", "--plot", "f.svg"});
     ASSERT_EQ(r.status, 0) << r.describe();
     const std::string svg = slurp(dir_ / "f.svg");
     ASSERT_FALSE(svg.empty());
@@ -426,13 +426,29 @@ TEST_F(SingleCourseCli, AccuracyPlot) {
 TEST_F(SingleCourseCli, AccuracyBadInput) {
     expect_bad_input({"accuracy", "--course", "400"});
     expect_bad_input({"accuracy", "--course", "abc"});
+    expect_bad_input({"accuracy", "--lambda", "0"});
+    expect_bad_input({"accuracy", "--coefficients", "0,1,x,0,0", "--lambda", "1"});
+    // Refused by the option's range check: exit 2 and nothing on stdout (the one-line form: see below).
+    for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
+             {"accuracy", "--m-delta", "-1"}, {"accuracy", "--step", "0"}, {"accuracy", "--m-hk", "0.9"}}) {
+        const CliRun r = bn(args);
+        EXPECT_EQ(r.status, 2) << r.describe();
+        EXPECT_EQ(r.out, "") << r.describe();
+        EXPECT_NE(r.err, "") << r.describe();
+    }
+}
+
+TEST_F(SingleCourseCli, RangeCheckedOptionsGiveOneBinnacleLine) {
+    // Regression: CLI11's own two-line message without the "binnacle: " prefix.
     expect_bad_input({"accuracy", "--m-delta", "-1"});
     expect_bad_input({"accuracy", "--step", "0"});
-    expect_bad_input({"accuracy", "--lambda", "0"});
+    expect_bad_input({"accuracy", "--m-hk", "0.9"});
+    expect_bad_input(with(kSeedExample, {"--m-delta", "-1"}));
+    expect_bad_input({"study", "single-course", "--trials", "5"});
 }
 
 TEST_F(SingleCourseCli, StudyPrintsMarkdown) {
-    const Run r = bn({"study", "single-course", "--trials", "20", "--step", "30"});
+    const CliRun r = bn({"study", "single-course", "--trials", "20", "--step", "30"});
     EXPECT_EQ(r.status, 0) << r.describe();
     EXPECT_EQ(r.err, "") << r.describe();
     EXPECT_NE(r.out.find("| KK |"), std::string::npos) << r.describe();
@@ -451,14 +467,15 @@ TEST_F(SingleCourseCli, StudyUpdate) {
     // With them: only the part between is replaced.
     const std::string doc = "before\n<!-- study:begin -->\nOLD CONTENT\n<!-- study:end -->\nafter\n";
     spit(dir_ / "doc.md", doc);
-    const Run r = bn({"study", "single-course", "--trials", "10", "--step", "90", "--update", "doc.md"});
+    const CliRun r = bn({"study", "single-course", "--trials", "10", "--step", "90", "--update", "doc.md"});
     ASSERT_EQ(r.status, 0) << r.describe();
     const std::string now = slurp(dir_ / "doc.md");
     EXPECT_EQ(now.rfind("before\n<!-- study:begin -->\n", 0), 0u) << now.substr(0, 200);
     EXPECT_EQ(now.find("OLD CONTENT"), std::string::npos);
     EXPECT_NE(now.find("| KK |"), std::string::npos);
-    EXPECT_GE(now.size(), 26u);
-    EXPECT_EQ(now.substr(now.size() - 26), "<!-- study:end -->\nafter\n");
+    const std::string tail = "\n<!-- study:end -->\nafter\n";
+    ASSERT_GE(now.size(), tail.size());
+    EXPECT_EQ(now.substr(now.size() - tail.size()), tail);
 }
 
 }  // namespace

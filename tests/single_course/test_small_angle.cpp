@@ -162,8 +162,9 @@ TEST(Errata, SeedEq11GivesBNotDeltaB) {
         EXPECT_NEAR(s.dB, 0.0, 1e-12) << kk;
         EXPECT_NEAR(s.dC, 0.0, 1e-12) << kk;
         // The printed "ΔB" of eq. (11) is B_simplified: it is B_T = 3° (to second order), not 0.
-        EXPECT_NEAR(rad_to_deg(s.B_simplified), 3.0, 0.1) << kk;
-        EXPECT_NEAR(rad_to_deg(s.C_simplified), -2.0, 0.1) << kk;
+        // (Second order: δ reaches 3.6° here, so the small-angle values are off by up to about 0.15°.)
+        EXPECT_NEAR(rad_to_deg(s.B_simplified), 3.0, 0.25) << kk;
+        EXPECT_NEAR(rad_to_deg(s.C_simplified), -2.0, 0.25) << kk;
         EXPECT_GT(std::fabs(s.B_simplified - s.dB), deg_to_rad(2.9)) << kk;
     }
 }

@@ -1,4 +1,5 @@
 // svg_plot: XML escaping, refused input, and a document that is well-formed enough to open.
+#include <cmath>
 #include <cstddef>
 #include <string>
 #include <vector>
