@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "random_ship.hpp"
+
 #include "binnacle/angle.hpp"
 #include "binnacle/conversion.hpp"
 #include "binnacle/simulator.hpp"
@@ -19,23 +21,8 @@ using binnacle::EarthField;
 using binnacle::PoissonShip;
 using binnacle::rad_to_deg;
 
-struct Scenario {
-    PoissonShip ship;
-    EarthField field;
-};
-
-/// a..f uniform in ±soft, H 10000–35000 nT, Z ±60000 nT, P and Q such that B and C are uniform in ±bc_deg.
-Scenario random_scenario(std::mt19937_64& rng, double soft = 0.15, double bc_deg = 20.0) {
-    std::uniform_real_distribution<double> u(-1.0, 1.0), uh(10000.0, 35000.0);
-    Scenario s;
-    s.ship = {soft * u(rng), soft * u(rng), soft * u(rng), soft * u(rng), soft * u(rng), soft * u(rng), 0, 0};
-    s.field.H = uh(rng);
-    s.field.Z = 60000.0 * u(rng);
-    const double lh = s.ship.lambda() * s.field.H;
-    s.ship.P = lh * deg_to_rad(bc_deg * u(rng)) - s.ship.c * s.field.Z;
-    s.ship.Q = lh * deg_to_rad(bc_deg * u(rng)) - s.ship.f * s.field.Z;
-    return s;
-}
+using binnacle::testing::random_scenario;
+using binnacle::testing::Scenario;
 
 double gap(Course a, double b_deg) { return std::fabs(binnacle::wrap_180(a.degrees() - b_deg)); }
 double gap(Correction a, double b_deg) { return std::fabs(binnacle::wrap_180(a.degrees() - b_deg)); }

@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "random_ship.hpp"
+
 #include "binnacle/angle.hpp"
 #include "binnacle/coefficients.hpp"
 #include "binnacle/error.hpp"
@@ -25,29 +27,8 @@ using binnacle::pi;
 using binnacle::PoissonShip;
 using binnacle::rad_to_deg;
 
-struct Scenario {
-    PoissonShip ship;
-    EarthField field;
-};
-
-/// A random ship: a..f uniform in ±soft, H in 10000–35000 nT, Z in ±60000 nT, and P, Q chosen so that the
-/// semicircular coefficients (P + cZ)/λH and (Q + fZ)/λH are uniform in ±bc_deg degrees.
-Scenario random_scenario(std::mt19937_64& rng, double soft = 0.15, double bc_deg = 20.0) {
-    std::uniform_real_distribution<double> u(-1.0, 1.0), uh(10000.0, 35000.0);
-    Scenario s;
-    s.ship.a = soft * u(rng);
-    s.ship.b = soft * u(rng);
-    s.ship.c = soft * u(rng);
-    s.ship.d = soft * u(rng);
-    s.ship.e = soft * u(rng);
-    s.ship.f = soft * u(rng);
-    s.field.H = uh(rng);
-    s.field.Z = 60000.0 * u(rng);
-    const double lh = s.ship.lambda() * s.field.H;
-    s.ship.P = lh * deg_to_rad(bc_deg * u(rng)) - s.ship.c * s.field.Z;
-    s.ship.Q = lh * deg_to_rad(bc_deg * u(rng)) - s.ship.f * s.field.Z;
-    return s;
-}
+using binnacle::testing::random_scenario;
+using binnacle::testing::Scenario;
 
 std::string describe(const Scenario& s) {
     std::ostringstream o;
