@@ -12,6 +12,7 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <fmt/format.h>
@@ -99,6 +100,19 @@ std::string now_utc() {
     const std::chrono::hh_mm_ss hms{now - day};
     return fmt::format("{}T{:02d}:{:02d}:{:02d}Z", iso_date_from_days(day.time_since_epoch().count()), hms.hours().count(),
                        hms.minutes().count(), hms.seconds().count());
+}
+
+mode_t current_umask() {
+    // umask(2) can only be read by setting it; /proc/self/status shows it without a race.
+    std::FILE* f = std::fopen("/proc/self/status", "r");
+    unsigned mask = 022;
+    if (f) {
+        char line[256];
+        while (std::fgets(line, sizeof line, f))
+            if (std::sscanf(line, "Umask: %o", &mask) == 1) break;
+        std::fclose(f);
+    }
+    return static_cast<mode_t>(mask);
 }
 
 std::string new_uid() {
@@ -237,8 +251,9 @@ void migrate_to(sqlite3* db, int version) {
     }
 }
 
-/// Opens and checks a record. `fresh`: a new, empty file of our own (journal_mode DELETE until it is
-/// published under its real name, so that no WAL file is left under the temporary name).
+/// Opens and checks a record. `fresh`: a new, empty file of our own (no size check). It is put in WAL
+/// mode at once, so that publishing it needs no change of its header: closing the last connection
+/// checkpoints the WAL into the file and removes it, and the file is linked into place complete.
 sqlite3* open_checked(const std::string& path, bool write, int migrate_version, bool fresh = false) {
     if (!fresh) {
         std::error_code ec;
@@ -297,7 +312,7 @@ sqlite3* open_checked(const std::string& path, bool write, int migrate_version, 
                                          version, record_schema_version),
                              path);
         if (write) {
-            detail::exec(db, fresh ? "PRAGMA journal_mode = DELETE" : "PRAGMA journal_mode = WAL");
+            detail::exec(db, "PRAGMA journal_mode = WAL");
             detail::exec(db, "PRAGMA synchronous = FULL");
             if (version < migrate_version) migrate_to(db, migrate_version);
         } else if (version == 0) {
@@ -361,6 +376,7 @@ Record::Record(const std::string& path, Mode mode) : path_(path), impl_(std::mak
     std::string tmpl = (parent / ("." + target.filename().string() + ".new-XXXXXX")).string();
     const int fd = ::mkstemp(tmpl.data());
     if (fd < 0) throw InputError(fmt::format("cannot create a file in {}: {}", parent.string(), std::strerror(errno)), path);
+    ::fchmod(fd, 0666 & ~current_umask());  // mkstemp makes 0600; a record gets the user's usual mode
     ::close(fd);
     impl_->pending_temp = tmpl;
     impl_->db = open_checked(tmpl, true, record_schema_version, true);

@@ -108,6 +108,9 @@ std::int64_t check_record(const fs::path& db, const std::set<std::string>& commi
 
 /// The export, read back by the library, agrees with the raw rows.
 void check_export(const fs::path& db) {
+    // A writer killed before its first commit leaves no record at all (a new record is published only
+    // with its first commit): nothing to export.
+    if (!fs::exists(db)) return;
     const json j = parse_json(api_export(db), "export after a kill");
     RawDb raw(db);
     std::size_t adj = 0, obs = 0, act = 0;
