@@ -17,6 +17,8 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+find_package(GeographicLib REQUIRED)
 
 add_library(binnacle_warnings INTERFACE)
 target_compile_options(binnacle_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
@@ -48,12 +50,16 @@ add_library(binnacle
   src/sqlite.cpp
   src/record.cpp
   src/record_json.cpp
+  src/geomagnetism.cpp
   src/swing_csv.cpp
 )
 target_include_directories(binnacle PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
-target_link_libraries(binnacle PUBLIC fmt::fmt PRIVATE Eigen3::Eigen SQLite::SQLite3 nlohmann_json::nlohmann_json binnacle_warnings Threads::Threads)
+target_include_directories(binnacle PRIVATE ${GeographicLib_INCLUDE_DIRS})
+target_compile_definitions(binnacle PRIVATE BINNACLE_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  BINNACLE_INSTALL_DATA_DIR="${CMAKE_INSTALL_PREFIX}/share/binnacle")
+target_link_libraries(binnacle PUBLIC fmt::fmt PRIVATE ${GeographicLib_LIBRARIES} Eigen3::Eigen SQLite::SQLite3 nlohmann_json::nlohmann_json binnacle_warnings Threads::Threads)
 
 add_executable(binnacle_cli
   apps/binnacle/main.cpp
@@ -64,6 +70,7 @@ add_executable(binnacle_cli
   apps/binnacle/cmd_accuracy.cpp
   apps/binnacle/cmd_study.cpp
   apps/binnacle/cmd_record.cpp
+  apps/binnacle/cmd_field.cpp
   apps/binnacle/cmd_simulate.cpp
   apps/binnacle/cmd_analyze.cpp
   apps/binnacle/cmd_table.cpp
@@ -71,6 +78,8 @@ add_executable(binnacle_cli
 )
 set_target_properties(binnacle_cli PROPERTIES OUTPUT_NAME binnacle)
 target_link_libraries(binnacle_cli PRIVATE binnacle nlohmann_json::nlohmann_json CLI11::CLI11 binnacle_warnings)
+
+add_subdirectory(apps/wmm_convert)
 
 if(BINNACLE_BUILD_TESTS)
   enable_testing()
@@ -81,3 +90,4 @@ if(BINNACLE_BUILD_BENCH)
 endif()
 
 install(TARGETS binnacle_cli RUNTIME DESTINATION bin)
+install(DIRECTORY data/wmm/ DESTINATION share/binnacle/wmm FILES_MATCHING PATTERN "*.wmm" PATTERN "*.wmm.cof" PATTERN "README.md")

@@ -25,3 +25,6 @@ add_subdirectory(single_course)
 
 # The compass record (SQLite on disk, no mocks): reliability and CLI tests.
 add_subdirectory(record)
+
+# The Earth's field (WMM2025 through GeographicLib): NOAA's test values, the converter, the CLI.
+add_subdirectory(geomagnetism)
