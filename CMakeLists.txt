@@ -19,6 +19,8 @@ find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ERFA REQUIRED IMPORTED_TARGET erfa)
 
 add_library(binnacle_warnings INTERFACE)
 target_compile_options(binnacle_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
@@ -51,6 +53,7 @@ add_library(binnacle
   src/record.cpp
   src/record_json.cpp
   src/geomagnetism.cpp
+  src/sun.cpp
   src/swing_csv.cpp
 )
 target_include_directories(binnacle PUBLIC
@@ -59,7 +62,7 @@ target_include_directories(binnacle PUBLIC
 target_include_directories(binnacle PRIVATE ${GeographicLib_INCLUDE_DIRS})
 target_compile_definitions(binnacle PRIVATE BINNACLE_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   BINNACLE_INSTALL_DATA_DIR="${CMAKE_INSTALL_PREFIX}/share/binnacle")
-target_link_libraries(binnacle PUBLIC fmt::fmt PRIVATE ${GeographicLib_LIBRARIES} Eigen3::Eigen SQLite::SQLite3 nlohmann_json::nlohmann_json binnacle_warnings Threads::Threads)
+target_link_libraries(binnacle PUBLIC fmt::fmt PRIVATE ${GeographicLib_LIBRARIES} PkgConfig::ERFA Eigen3::Eigen SQLite::SQLite3 nlohmann_json::nlohmann_json binnacle_warnings Threads::Threads)
 
 add_executable(binnacle_cli
   apps/binnacle/main.cpp
@@ -71,6 +74,7 @@ add_executable(binnacle_cli
   apps/binnacle/cmd_study.cpp
   apps/binnacle/cmd_record.cpp
   apps/binnacle/cmd_field.cpp
+  apps/binnacle/cmd_sun.cpp
   apps/binnacle/cmd_simulate.cpp
   apps/binnacle/cmd_analyze.cpp
   apps/binnacle/cmd_table.cpp

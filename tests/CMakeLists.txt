@@ -28,3 +28,4 @@ add_subdirectory(record)
 
 # The Earth's field (WMM2025 through GeographicLib): NOAA's test values, the converter, the CLI.
 add_subdirectory(geomagnetism)
+add_subdirectory(sun)

@@ -25,7 +25,8 @@ int main(int argc, char** argv) {
     Runner sim = add_simulate(app), ana = add_analyze(app), tab = add_table(app), con = add_convert(app),
            act = add_actualize(app), acc = add_accuracy(app), stu = add_study(app), ves = add_vessel(app),
            cmp = add_compass_cmd(app), swi = add_swing(app), his = add_history(app), exp = add_export(app),
-           imp = add_import(app), sta = add_status(app), fld = add_field(app);
+           imp = add_import(app), sta = add_status(app), fld = add_field(app),
+           sun = add_sun(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -57,6 +58,7 @@ int main(int argc, char** argv) {
             if (name == "import") return imp();
             if (name == "status") return sta();
             if (name == "field") return fld();
+            if (name == "sun") return sun();
         }
         return exit_failure;
     } catch (const binnacle::InputError& e) {

@@ -226,7 +226,7 @@ TEST_F(Kill, CliWriterKilledDuringSwingRecordAndActualize) {
         m_act{std::mt19937(kSeed + 2), std::min(t0, 0.5 * t_act), 1.1 * t_act};
     Stats st;
     std::int64_t last = 0;
-    for (int cycle = 0; st.kills < target && cycle < 3 * target; ++cycle) {
+    for (int cycle = 0; st.kills < target && cycle < 10 * target; ++cycle) {
         const bool is_swing = cycle % 2 == 0;
         Moments& m = is_swing ? m_swing : m_act;
         const double d = m.next();
@@ -269,7 +269,7 @@ TEST_F(Kill, CliKilledWhileCreatingTheRecord) {
     Moments m{std::mt19937(kSeed + 3), std::min(t0, 0.5 * t), 1.1 * t};
     Stats st;
     int empty = 0, whole = 0, zero_length = 0;
-    for (int cycle = 0; st.kills < target && cycle < 4 * target; ++cycle) {
+    for (int cycle = 0; st.kills < target && cycle < 25 * target; ++cycle) {  // under load many runs finish first
         remove_record(db);
         const double d = m.next();
         const int kills_before = st.kills;
