@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "binnacle/error.hpp"
+#include "binnacle/record.hpp"
 
 namespace binnacle::cli {
 
@@ -117,15 +118,11 @@ DirectiveForceRatio HkOptions::load(double m_hk, double m_h) const {
 }
 
 long days_from_date(const std::string& text, const std::string& option) {
-    int y = 0;
-    unsigned m = 0, d = 0;
-    char tail = 0;
-    if (text.size() != 10 || std::sscanf(text.c_str(), "%4d-%2u-%2u%c", &y, &m, &d, &tail) != 3)
-        throw InputError(fmt::format("\"{}\" is not a date (expected YYYY-MM-DD)", text), option);
-    const std::chrono::year_month_day ymd{std::chrono::year{y}, std::chrono::month{m}, std::chrono::day{d}};
-    if (!ymd.ok() || y < 1900 || y > 2200)
-        throw InputError(fmt::format("\"{}\" is not a valid calendar date", text), option);
-    return std::chrono::sys_days{ymd}.time_since_epoch().count();
+    try {
+        return days_from_iso_date(text, option);  // the record's date rule, one for the whole program
+    } catch (const InputError& e) {
+        throw InputError(e.reason(), option);
+    }
 }
 
 long today_days() {

@@ -37,7 +37,8 @@ struct HkOptions {
     DirectiveForceRatio load(double m_hk, double m_h) const;
 };
 
-/// Parses a date YYYY-MM-DD into days since 1970-01-01; throws InputError naming the option.
+/// Parses a date YYYY-MM-DD into days since 1970-01-01 (binnacle::days_from_iso_date); throws InputError
+/// naming the option.
 long days_from_date(const std::string& text, const std::string& option);
 long today_days();
 
