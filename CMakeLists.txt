@@ -54,6 +54,9 @@ add_library(binnacle
   src/record_json.cpp
   src/geomagnetism.cpp
   src/sun.cpp
+  src/bearing.cpp
+  src/heading_reference.cpp
+  src/latitude.cpp
   src/swing_csv.cpp
 )
 target_include_directories(binnacle PUBLIC
@@ -75,6 +78,8 @@ add_executable(binnacle_cli
   apps/binnacle/cmd_record.cpp
   apps/binnacle/cmd_field.cpp
   apps/binnacle/cmd_sun.cpp
+  apps/binnacle/cmd_observe.cpp
+  apps/binnacle/cmd_latitude.cpp
   apps/binnacle/cmd_simulate.cpp
   apps/binnacle/cmd_analyze.cpp
   apps/binnacle/cmd_table.cpp

@@ -28,6 +28,10 @@ void validate(std::span<const Observation> obs) {
             throw InputError(where + "deviation must be a finite angle of at most 180°", {}, line, "deviation");
         if (o.has_hk_ratio && !(std::isfinite(o.hk_ratio) && o.hk_ratio > 0.0))
             throw InputError(where + "H_k/H must be a positive number", {}, line, "hk_ratio");
+        if (o.has_m_deviation && !(std::isfinite(o.m_deviation_deg) && o.m_deviation_deg > 0.0 &&
+                                   o.m_deviation_deg <= 30.0))
+            throw InputError(where + "the standard error of the deviation must be a positive number of at most 30°",
+                             {}, line, "m_deviation");
     }
 }
 
@@ -102,13 +106,29 @@ SwingAnalysis analyze_swing(std::span<const Observation> obs, const AnalysisOpti
         kk[i] = deg_to_rad(obs[i].compass_course_deg);
         dev[i] = deg_to_rad(obs[i].deviation_deg);
     }
-    const Coefficients c = detail::fit_equation1(kk, dev);
+    // Stated standard errors (the m_deviation column): when every observation has one, each is weighted
+    // by (m̄/mᵢ)², m̄ = √(n/Σmᵢ⁻²), so σ below is the scatter of an observation of standard error m̄.
+    std::size_t with_m = 0;
+    for (const auto& o : obs) with_m += o.has_m_deviation;
+    std::vector<double> rel(with_m == n ? n : 0);
+    if (with_m == n) {
+        double inv2 = 0;
+        for (const auto& o : obs) inv2 += 1.0 / (o.m_deviation_deg * o.m_deviation_deg);
+        out.weighted_by_m_deviation = true;
+        out.m_deviation_mean_deg = std::sqrt(static_cast<double>(n) / inv2);
+        for (std::size_t i = 0; i < n; ++i) rel[i] = obs[i].m_deviation_deg / out.m_deviation_mean_deg;
+    } else if (with_m > 0) {
+        out.warnings.push_back(fmt::format("a standard error of the deviation (m_deviation) is given on only {} of "
+                                           "the {} observations: the fit weights all of them equally",
+                                           with_m, n));
+    }
+    const Coefficients c = detail::fit_equation1(kk, dev, rel);
     out.coefficients = c;
     out.seed = seed_constants(c);
 
     // Weighted design at the solution: its rows are ∂δ/∂(A..E), so σ²(WᵀW)⁻¹ is the covariance.
     std::vector<double> slope(n);
-    for (std::size_t i = 0; i < n; ++i) slope[i] = equation1_slope(c, kk[i], dev[i]);
+    for (std::size_t i = 0; i < n; ++i) slope[i] = equation1_slope(c, kk[i], dev[i]) * (rel.empty() ? 1.0 : rel[i]);
     const auto sys = detail::equation1_system(kk, dev, slope);
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(sys.design);
     const auto& sv = svd.singularValues();
@@ -117,7 +137,8 @@ SwingAnalysis analyze_swing(std::span<const Observation> obs, const AnalysisOpti
     const Eigen::Matrix<double, 5, 5> normal_inv =
         (sys.design.transpose() * sys.design).inverse();
 
-    double ss = 0;
+    double ss = 0, ss_plain = 0;  // Σ(weighted residual)², Σ residual², degrees²
+    std::vector<double> weighted(n);
     out.residuals.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
         double fit = 0;
@@ -135,9 +156,12 @@ SwingAnalysis analyze_swing(std::span<const Observation> obs, const AnalysisOpti
         const Eigen::Matrix<double, 5, 1> w = sys.design.row(static_cast<Eigen::Index>(i)).transpose();
         r.leverage = std::clamp(static_cast<double>(w.transpose() * normal_inv * w), 0.0, 1.0);
         r.line = obs[i].line;
-        ss += r.residual_deg * r.residual_deg;
+        ss_plain += r.residual_deg * r.residual_deg;
+        const double rw = rel.empty() ? r.residual_deg : r.residual_deg / rel[i];
+        weighted[i] = rw;
+        ss += rw * rw;
     }
-    out.residual_rms_deg = std::sqrt(ss / static_cast<double>(n));
+    out.residual_rms_deg = std::sqrt(ss_plain / static_cast<double>(n));
 
     const int dof = static_cast<int>(n) - 5;
     if (dof > 0) {
@@ -155,20 +179,22 @@ SwingAnalysis analyze_swing(std::span<const Observation> obs, const AnalysisOpti
         // (simulated) swing has residuals at rounding level and none are judged.
         if (dof >= 2 && out.sigma_deg > 1e-9) {
             int flagged = 0;
-            for (auto& r : out.residuals) {
+            for (std::size_t i = 0; i < n; ++i) {
+                Residual& r = out.residuals[i];
+                const double rw = weighted[i];
                 const double one_minus_h = 1.0 - r.leverage;
                 if (one_minus_h < 1e-9) continue;
-                const double s2_without = (dof * s2 - r.residual_deg * r.residual_deg / one_minus_h) / (dof - 1);
+                const double s2_without = (dof * s2 - rw * rw / one_minus_h) / (dof - 1);
                 if (s2_without <= 0.0) {
                     // Every other observation fits exactly: this one alone carries all the scatter.
                     if (ss > 1e-18) {
-                        r.studentized = r.residual_deg > 0 ? 1e9 : -1e9;
+                        r.studentized = rw > 0 ? 1e9 : -1e9;
                         r.flagged = true;
                         ++flagged;
                     }
                     continue;
                 }
-                r.studentized = r.residual_deg / std::sqrt(s2_without * one_minus_h);
+                r.studentized = rw / std::sqrt(s2_without * one_minus_h);
                 r.flagged = std::fabs(*r.studentized) > opt.flag_sigma;
                 flagged += r.flagged;
             }
@@ -176,6 +202,16 @@ SwingAnalysis analyze_swing(std::span<const Observation> obs, const AnalysisOpti
                 out.warnings.push_back(fmt::format(
                     "{} observation{} beyond {:g}σ of the fit: check {} and re-observe if in doubt", flagged,
                     flagged == 1 ? "" : "s", opt.flag_sigma, flagged == 1 ? "it" : "them"));
+        }
+        // χ² check of the stated standard errors: σ̂²/m̄² ~ χ²(dof)/dof; beyond its 99.5 % point (≈ 1 +
+        // 2.6·√(2/dof) for large dof, a coarse but safe bound here) the stated errors are too small.
+        if (out.weighted_by_m_deviation && dof >= 3) {
+            const double factor = s2 / (out.m_deviation_mean_deg * out.m_deviation_mean_deg);
+            if (factor > 1.0 + 2.6 * std::sqrt(2.0 / dof) + 4.0 / dof)
+                out.warnings.push_back(fmt::format(
+                    "the scatter about the fit ({:.2f}°) is {:.1f} times the stated standard errors (m_deviation, "
+                    "{:.2f}° typical): they are too optimistic, or an observation is wrong",
+                    std::sqrt(s2), std::sqrt(factor), out.m_deviation_mean_deg));
         }
     } else {
         out.warnings.push_back("exactly 5 observations: the fit passes through every one of them, so there are "

@@ -30,10 +30,12 @@ Coefficients solve_equation1(const Equation1System& sys) {
     return as_coefficients(x);
 }
 
-Coefficients fit_equation1(std::span<const double> kk, std::span<const double> dev) {
+Coefficients fit_equation1(std::span<const double> kk, std::span<const double> dev,
+                           std::span<const double> relative_sd) {
     Coefficients first = solve_equation1(equation1_system(kk, dev));
     std::vector<double> slope(kk.size());
-    for (std::size_t i = 0; i < kk.size(); ++i) slope[i] = equation1_slope(first, kk[i], dev[i]);
+    for (std::size_t i = 0; i < kk.size(); ++i)
+        slope[i] = equation1_slope(first, kk[i], dev[i]) * (relative_sd.empty() ? 1.0 : relative_sd[i]);
     return solve_equation1(equation1_system(kk, dev, slope));
 }
 

@@ -24,8 +24,10 @@ Equation1System equation1_system(std::span<const double> kk_rad, std::span<const
 Coefficients solve_equation1(const Equation1System& sys);
 
 /// Unweighted pass, then one pass weighted by 1/slope evaluated with the first solution: the estimate
-/// whose residuals are radians of deviation.
-Coefficients fit_equation1(std::span<const double> kk_rad, std::span<const double> dev_rad);
+/// whose residuals are radians of deviation. With `relative_sd` (one per observation, > 0) the second
+/// pass also divides each row by it: observations of different standard errors weighted by 1/m².
+Coefficients fit_equation1(std::span<const double> kk_rad, std::span<const double> dev_rad,
+                           std::span<const double> relative_sd = {});
 
 inline Eigen::Matrix<double, 5, 1> as_vector(const Coefficients& c) { return {c.A, c.B, c.C, c.D, c.E}; }
 inline Coefficients as_coefficients(const Eigen::Matrix<double, 5, 1>& v) { return {v(0), v(1), v(2), v(3), v(4)}; }

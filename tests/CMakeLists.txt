@@ -29,3 +29,6 @@ add_subdirectory(record)
 # The Earth's field (WMM2025 through GeographicLib): NOAA's test values, the converter, the CLI.
 add_subdirectory(geomagnetism)
 add_subdirectory(sun)
+# Deviation at sea: bearings and leading lines on WGS84 geodesics, heading references, observe, latitude.
+add_subdirectory(observe)
+add_subdirectory(latitude)

@@ -483,3 +483,109 @@ TEST(AnalysisOutliers, NoiseFreeSwingFlagsNothing) {
 }
 
 }  // namespace
+
+// --- weighting by the stated standard errors (the m_deviation column) ------------------------------------
+
+namespace {
+std::vector<Observation> with_m(std::vector<Observation> obs, const std::vector<double>& m) {
+    for (std::size_t i = 0; i < obs.size(); ++i) {
+        obs[i].m_deviation_deg = m[i % m.size()];
+        obs[i].has_m_deviation = true;
+    }
+    return obs;
+}
+}  // namespace
+
+TEST(AnalysisWeighted, EqualStandardErrorsChangeNothing) {
+    const PoissonShip ship{0.02, -0.01, 0.03, 0.015, -0.04, 0.01, 400, -300};
+    const EarthField field{18000, 45000};
+    const auto swing = binnacle::simulate_swing(ship, field, every(15), {0.4, 0.0, 5});
+    const auto plain = analyze_swing(swing);
+    const auto weighted = analyze_swing(with_m(swing, {0.7}));
+    EXPECT_FALSE(plain.weighted_by_m_deviation);
+    EXPECT_TRUE(weighted.weighted_by_m_deviation);
+    EXPECT_NEAR(weighted.m_deviation_mean_deg, 0.7, 1e-12);
+    for (int k = 0; k < 5; ++k) {
+        EXPECT_NEAR(binnacle::as_array(weighted.coefficients)[k], binnacle::as_array(plain.coefficients)[k], 1e-12);
+        EXPECT_NEAR(binnacle::as_array(*weighted.std_errors)[k], binnacle::as_array(*plain.std_errors)[k], 1e-12);
+    }
+    EXPECT_NEAR(*weighted.sigma_deg, *plain.sigma_deg, 1e-9);
+}
+
+TEST(AnalysisWeighted, NoiseFreeSwingIsRecoveredWhateverTheWeights) {
+    std::mt19937_64 rng(77);
+    for (int trial = 0; trial < 50; ++trial) {
+        const Scenario s = random_scenario(rng);
+        const auto swing = binnacle::simulate_swing(s.ship, s.field, every(20), {});
+        const auto a = analyze_swing(with_m(swing, {0.2, 1.5, 0.6, 3.0}));
+        const Coefficients truth = s.ship.coefficients(s.field);
+        for (int k = 0; k < 5; ++k)
+            EXPECT_NEAR(binnacle::as_array(a.coefficients)[k], binnacle::as_array(truth)[k], 1e-9) << trial;
+    }
+}
+
+// Observations of very different quality: the weighted fit is better than the unweighted one, and its
+// stated standard errors describe its actual scatter (Monte Carlo, 1500 swings).
+TEST(AnalysisWeighted, WeightingHelpsAndItsStandardErrorsHold) {
+    const PoissonShip ship{0.02, -0.01, 0.03, 0.015, -0.04, 0.01, 400, -300};
+    const EarthField field{18000, 45000};
+    const Coefficients truth = ship.coefficients(field);
+    const auto clean = binnacle::simulate_swing(ship, field, every(15), {});
+    const std::vector<double> m{0.15, 1.5};  // alternate: a good leading line, a poor COG
+    std::mt19937_64 rng(2026);
+    const int trials = 1500;
+    double ss_w = 0, ss_u = 0, se_w2 = 0;
+    int inside = 0;
+    for (int t = 0; t < trials; ++t) {
+        auto obs = with_m(clean, m);
+        for (std::size_t i = 0; i < obs.size(); ++i)
+            obs[i].deviation_deg += std::normal_distribution<double>(0.0, obs[i].m_deviation_deg)(rng);
+        const auto w = analyze_swing(obs);
+        auto plain_obs = obs;
+        for (auto& o : plain_obs) o.has_m_deviation = false;
+        const auto u = analyze_swing(plain_obs);
+        const double ew = w.coefficients.B - truth.B, eu = u.coefficients.B - truth.B;
+        ss_w += ew * ew;
+        ss_u += eu * eu;
+        se_w2 += w.std_errors->B * w.std_errors->B;
+        inside += std::fabs(ew) < w.std_errors->B;
+    }
+    const double rms_w = std::sqrt(ss_w / trials), rms_u = std::sqrt(ss_u / trials);
+    EXPECT_LT(rms_w, 0.5 * rms_u) << "weighted " << rad_to_deg(rms_w) << "°, unweighted " << rad_to_deg(rms_u) << "°";
+    EXPECT_NEAR(std::sqrt(se_w2 / trials) / rms_w, 1.0, 0.08);
+    // |error| < SE: Student t with 24 − 5 = 19 dof, P = 67 %; ±3 binomial σ over 1500 trials.
+    EXPECT_NEAR(static_cast<double>(inside) / trials, 0.670, 0.037);
+}
+
+TEST(AnalysisWeighted, PartialStandardErrorsAreNotUsed) {
+    const PoissonShip ship{0.02, -0.01, 0.03, 0.015, -0.04, 0.01, 400, -300};
+    const EarthField field{18000, 45000};
+    auto swing = binnacle::simulate_swing(ship, field, every(30), {0.3, 0.0, 9});
+    swing[3].m_deviation_deg = 0.1;
+    swing[3].has_m_deviation = true;
+    const auto a = analyze_swing(swing);
+    EXPECT_FALSE(a.weighted_by_m_deviation);
+    EXPECT_TRUE(std::any_of(a.warnings.begin(), a.warnings.end(),
+                            [](const std::string& w) { return w.find("only 1 of the 12") != std::string::npos; }));
+}
+
+TEST(AnalysisWeighted, TooOptimisticStandardErrorsAreReported) {
+    const PoissonShip ship{0.02, -0.01, 0.03, 0.015, -0.04, 0.01, 400, -300};
+    const EarthField field{18000, 45000};
+    const auto swing = binnacle::simulate_swing(ship, field, every(15), {1.0, 0.0, 4});
+    auto has_warning = [](const binnacle::SwingAnalysis& a) {
+        return std::any_of(a.warnings.begin(), a.warnings.end(),
+                           [](const std::string& w) { return w.find("too optimistic") != std::string::npos; });
+    };
+    EXPECT_TRUE(has_warning(analyze_swing(with_m(swing, {0.2}))));   // stated 0.2°, actual 1°
+    EXPECT_FALSE(has_warning(analyze_swing(with_m(swing, {1.0}))));  // stated as it is
+}
+
+TEST(AnalysisWeighted, RefusesBadStandardErrors) {
+    auto swing = binnacle::simulate_swing(PoissonShip{}, EarthField{}, every(45), {});
+    for (double bad : {0.0, -1.0, std::nan(""), 31.0}) {
+        auto obs = with_m(swing, {0.5});
+        obs[2].m_deviation_deg = bad;
+        EXPECT_THROW((void)analyze_swing(obs), InputError) << bad;
+    }
+}

@@ -347,3 +347,90 @@ TEST(SwingCsv, WritesHkRatioOnlyWhenObserved) {
 }
 
 }  // namespace
+
+// --- the m_deviation column and appending one observation (binnacle observe --append) ---------------
+
+TEST(SwingCsv, ReadsTheStandardErrorColumn) {
+    const auto obs = read("compass_course,deviation,m_deviation\n000,1.5E,0.5\n090,2W,\n");
+    ASSERT_EQ(obs.size(), 2u);
+    EXPECT_TRUE(obs[0].has_m_deviation);
+    EXPECT_DOUBLE_EQ(obs[0].m_deviation_deg, 0.5);
+    EXPECT_FALSE(obs[1].has_m_deviation);
+}
+
+TEST(SwingCsv, RefusesBadStandardErrors) {
+    for (const char* bad : {"0", "-0.5", "nan", "inf", "31", "0.5E", "abc"})
+        expect_refused(std::string("compass_course,deviation,m_deviation\n000,1,") + bad + "\n", 2, "m_deviation");
+}
+
+TEST(SwingCsv, StandardErrorRoundTrips) {
+    Observation o;
+    o.compass_course_deg = 45;
+    o.deviation_deg = -1.25;
+    o.m_deviation_deg = 0.6084;
+    o.has_m_deviation = true;
+    o.source = "leading line";
+    std::ostringstream out;
+    binnacle::write_swing_csv(out, {o});
+    EXPECT_EQ(out.str(), "compass_course,deviation,m_deviation,source\n45,-1.25,0.6084,leading line\n");
+    const auto back = read(out.str());
+    ASSERT_EQ(back.size(), 1u);
+    EXPECT_EQ(back[0].m_deviation_deg, 0.6084);
+    EXPECT_EQ(binnacle::swing_csv_header(o), "compass_course,deviation,m_deviation,source");
+    EXPECT_EQ(binnacle::swing_csv_row(o), "45,-1.25,0.6084,leading line");
+}
+
+Observation sea_observation(double kk, double dev) {
+    Observation o;
+    o.compass_course_deg = kk;
+    o.deviation_deg = dev;
+    o.m_deviation_deg = 0.5;
+    o.has_m_deviation = true;
+    o.source = "sun";
+    o.note = "a, \"quoted\" note";
+    return o;
+}
+
+TEST(SwingCsv, AppendToNothingWritesHeaderAndLine) {
+    EXPECT_EQ(binnacle::append_to_swing_csv("", sea_observation(10, 1), "s.csv"),
+              "compass_course,deviation,m_deviation,source,note\n10,1,0.5,sun,\"a, \"\"quoted\"\" note\"\n");
+    EXPECT_EQ(binnacle::append_to_swing_csv(" \n", sea_observation(10, 1), "s.csv").substr(0, 14), "compass_course");
+}
+
+TEST(SwingCsv, AppendKeepsTheFileAndAddsMissingColumns) {
+    const std::string old = "# swing of 2026-05-01\r\ncompass_course,deviation\r\n000,1.5E\r\n\r\n# a comment\r\n090,2W\r\n";
+    const std::string now = binnacle::append_to_swing_csv(old, sea_observation(180, -0.5), "s.csv");
+    EXPECT_EQ(now,
+              "# swing of 2026-05-01\r\ncompass_course,deviation,m_deviation,source,note\r\n000,1.5E,,,\r\n\r\n"
+              "# a comment\r\n090,2W,,,\r\n180,-0.5,0.5,sun,\"a, \"\"quoted\"\" note\"\r\n");
+    const auto obs = read(now);
+    ASSERT_EQ(obs.size(), 3u);
+    EXPECT_DOUBLE_EQ(obs[0].deviation_deg, 1.5);
+    EXPECT_FALSE(obs[0].has_m_deviation);
+    EXPECT_TRUE(obs[2].has_m_deviation);
+    EXPECT_EQ(obs[2].note, "a, \"quoted\" note");
+}
+
+TEST(SwingCsv, AppendFollowsTheFilesColumnOrder) {
+    const std::string old = "note,deviation,compass_course,m_deviation,source,hk_ratio\nx,1,0,0.3,gyro,0.97\n";
+    const std::string now = binnacle::append_to_swing_csv(old, sea_observation(90, 2), "s.csv");
+    EXPECT_EQ(now, old + "\"a, \"\"quoted\"\" note\",2,90,0.5,sun,\n");
+    EXPECT_EQ(read(now).size(), 2u);
+}
+
+TEST(SwingCsv, AppendWithoutFinalNewline) {
+    EXPECT_EQ(binnacle::append_to_swing_csv("compass_course,deviation,m_deviation,source,note\n0,1,0.5,sun,x",
+                                            sea_observation(90, 2), "s.csv"),
+              "compass_course,deviation,m_deviation,source,note\n0,1,0.5,sun,x\n90,2,0.5,sun,\"a, \"\"quoted\"\" note\"\n");
+}
+
+TEST(SwingCsv, AppendRefusesADamagedFile) {
+    for (const char* bad : {"compass_course,deviation\n000,abc\n", "course,dev\n0,1\n", "compass_course,deviation\n0,1,2\n"}) {
+        try {
+            (void)binnacle::append_to_swing_csv(bad, sea_observation(90, 2), "s.csv");
+            ADD_FAILURE() << "accepted " << bad;
+        } catch (const InputError& e) {
+            EXPECT_EQ(e.source(), "s.csv");
+        }
+    }
+}

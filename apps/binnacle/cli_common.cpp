@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -19,8 +21,63 @@
 
 #include "binnacle/angle.hpp"
 #include "binnacle/error.hpp"
+#include "binnacle/geomagnetism.hpp"
 
 namespace binnacle::cli {
+
+namespace {
+/// The option's text as a finite double, or an error message.
+std::string finite_value(const std::string& text, double& v) {
+    const char* b = text.data();
+    const char* e = b + text.size();
+    while (b < e && *b == ' ') ++b;
+    if (b < e && *b == '+') ++b;
+    const auto [p, ec] = std::from_chars(b, e, v);
+    if (ec != std::errc() || p != e) return "\"" + text + "\" is not a number";
+    if (!std::isfinite(v)) return "\"" + text + "\" is not a finite number";
+    return {};
+}
+}  // namespace
+
+CLI::Validator finite_range(double lo, double hi) {
+    return CLI::Validator(
+        [lo, hi](std::string& text) -> std::string {
+            double v = 0;
+            if (std::string err = finite_value(text, v); !err.empty()) return err;
+            if (v < lo || v > hi) return fmt::format("{} is outside {} … {}", text, lo, hi);
+            return {};
+        },
+        fmt::format("in [{} - {}]", lo, hi), "finite_range");
+}
+
+CLI::Validator finite_positive() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            double v = 0;
+            if (std::string err = finite_value(text, v); !err.empty()) return err;
+            if (!(v > 0)) return text + " is not positive";
+            return {};
+        },
+        "POSITIVE", "finite_positive");
+}
+
+CLI::Validator finite_non_negative() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            double v = 0;
+            if (std::string err = finite_value(text, v); !err.empty()) return err;
+            if (v < 0) return text + " is negative";
+            return {};
+        },
+        "NONNEGATIVE", "finite_non_negative");
+}
+
+double today_decimal_year() {
+    const auto now = std::chrono::floor<std::chrono::days>(std::chrono::system_clock::now());
+    const std::chrono::year_month_day ymd{now};
+    return decimal_year_from_date(fmt::format("{:04d}-{:02d}-{:02d}", static_cast<int>(ymd.year()),
+                                              static_cast<unsigned>(ymd.month()), static_cast<unsigned>(ymd.day())));
+}
 
 std::string display_name(const std::string& name) { return name == "-" ? "stdin" : name; }
 

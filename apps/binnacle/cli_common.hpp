@@ -63,6 +63,16 @@ auto blame(const std::string& source, F&& f) -> decltype(f()) {
     }
 }
 
+/// Validators for floating-point options. CLI11's Range, PositiveNumber and NonNegativeNumber let "nan"
+/// through (every comparison with NaN is false); these refuse NaN and infinity, then check the range.
+CLI::Validator finite_range(double lo, double hi);
+CLI::Validator finite_positive();
+CLI::Validator finite_non_negative();
+
+/// Today (UTC, 00:00) as a decimal year, NOAA's convention (binnacle::decimal_year_from_date): the default
+/// date of the commands that use the WMM.
+double today_decimal_year();
+
 /// Adds the formatter and footer common to every subcommand (examples in --help).
 void describe(CLI::App& app, const std::string& examples);
 

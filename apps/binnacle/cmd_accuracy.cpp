@@ -76,18 +76,18 @@ Runner add_accuracy(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand("accuracy", "accuracy of the single-course method by compass course (seed's Fig. 1)");
     cmd->add_option("--course", o->course, "one compass course; without it, every --step degrees");
     cmd->add_option("--m-delta", o->m_delta, "standard error of the deviation, degrees (default 0.5)")
-        ->check(CLI::Range(0.0, 30.0));
-    cmd->add_option("--m-hk", o->m_hk, "relative standard error of H_k (default 0.01)")->check(CLI::Range(0.0, 0.5));
-    cmd->add_option("--m-h", o->m_h, "relative standard error of H (default 0.01)")->check(CLI::Range(0.0, 0.5));
-    cmd->add_option("--m-lambda", o->m_lambda, "relative standard error of λ (default 0.01)")->check(CLI::Range(0.0, 0.5));
+        ->check(finite_range(0.0, 30.0));
+    cmd->add_option("--m-hk", o->m_hk, "relative standard error of H_k (default 0.01)")->check(finite_range(0.0, 0.5));
+    cmd->add_option("--m-h", o->m_h, "relative standard error of H (default 0.01)")->check(finite_range(0.0, 0.5));
+    cmd->add_option("--m-lambda", o->m_lambda, "relative standard error of λ (default 0.01)")->check(finite_range(0.0, 0.5));
     o->table.add_to(*cmd, false);
-    cmd->add_option("--step", o->step, "course step without --course, degrees (default 5)")->check(CLI::Range(0.1, 180.0));
+    cmd->add_option("--step", o->step, "course step without --course, degrees (default 5)")->check(finite_range(0.1, 180.0));
     cmd->add_option("--monte-carlo", o->monte_carlo, "with --course: also N Monte Carlo trials (e.g. 1000000)")
         ->check(CLI::Range(0LL, 1'000'000'000LL));
     cmd->add_option("--seed", o->seed, "Monte Carlo seed (default 1)");
     cmd->add_option("--threads", o->threads, "Monte Carlo threads (default: all cores)")->check(CLI::Range(0u, 256u));
     cmd->add_option("--target", o->target, "a target accuracy, degrees: the λ accuracy it needs")
-        ->check(CLI::Range(0.001, 30.0));
+        ->check(finite_range(0.001, 30.0));
     cmd->add_option("--bias-delta", o->bias_delta, "systematic error of δ, degrees (eqs. 13–15)");
     cmd->add_option("--bias-hk", o->bias_hk, "systematic relative error of H_k");
     cmd->add_option("--bias-h", o->bias_h, "systematic relative error of H");

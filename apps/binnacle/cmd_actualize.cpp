@@ -5,11 +5,14 @@
 #include <cstdio>
 #include <memory>
 #include <optional>
+#include <sstream>
 
 #include <fmt/format.h>
 
 #include "binnacle/angle.hpp"
+#include "binnacle/geomagnetism.hpp"
 #include "binnacle/record.hpp"
+#include "binnacle/swing_csv.hpp"
 #include "binnacle/version.hpp"
 #include "commands.hpp"
 #include "single_course_inputs.hpp"
@@ -36,7 +39,85 @@ struct ActualizeOptions {
     bool dry_run = false;
     std::string observer, deviation_source, corrector_moves, note;
     std::optional<double> lat, lon;
+    std::string observation;
+    bool h_wmm = false;
+    std::string data_dir;
+    std::optional<double> observed_course, observed_deviation;  // from --observation, degrees
 };
+
+/// What `binnacle observe` wrote: its JSON, or a swing file with exactly one observation.
+struct ObservationInput {
+    double compass_course = 0, deviation = 0;
+    std::optional<double> m_deviation, hk_ratio, lat, lon;
+    std::string source, date;
+};
+
+ObservationInput read_observation(const std::string& file) {
+    const std::string name = display_name(file);
+    const std::string text = read_input(file, 1u << 20);
+    ObservationInput in;
+    if (looks_like_json(text)) {
+        nlohmann::json j;
+        try {
+            j = nlohmann::json::parse(text);
+        } catch (const nlohmann::json::exception& e) {
+            throw InputError(fmt::format("not valid JSON: {}", e.what()), name);
+        }
+        if (!j.is_object()) throw InputError("expected the JSON object of binnacle observe --json", name);
+        auto number = [&](const char* key, bool required) -> std::optional<double> {
+            if (!j.contains(key) || j[key].is_null()) {
+                if (required) throw InputError("missing (expected the JSON of binnacle observe --json)", name, 0, key);
+                return std::nullopt;
+            }
+            if (!j[key].is_number()) throw InputError("not a number", name, 0, key);
+            const double v = j[key].get<double>();
+            if (!std::isfinite(v)) throw InputError("not a finite number", name, 0, key);
+            return v;
+        };
+        auto text_of = [&](const char* key) -> std::string {
+            if (!j.contains(key) || j[key].is_null()) return {};
+            if (!j[key].is_string()) throw InputError("not a string", name, 0, key);
+            return j[key].get<std::string>();
+        };
+        in.compass_course = *number("compass_course", true);
+        if (in.compass_course < 0 || in.compass_course >= 360)
+            throw InputError("a compass course lies in [0, 360)", name, 0, "compass_course");
+        in.deviation = *number("deviation", true);
+        if (std::fabs(in.deviation) > 180) throw InputError("a deviation is at most 180°", name, 0, "deviation");
+        in.m_deviation = number("m_deviation", false);
+        if (in.m_deviation && !(*in.m_deviation >= 0 && *in.m_deviation <= 30))
+            throw InputError("a standard error of the deviation lies in [0, 30]°", name, 0, "m_deviation");
+        in.hk_ratio = number("hk_ratio", false);
+        if (in.hk_ratio && !(*in.hk_ratio > 0 && *in.hk_ratio <= 10))
+            throw InputError("H_k/H lies in (0, 10]", name, 0, "hk_ratio");
+        in.lat = number("lat", false);
+        if (in.lat && std::fabs(*in.lat) > 90) throw InputError("a latitude lies in [−90, 90]", name, 0, "lat");
+        in.lon = number("lon", false);
+        if (in.lon && std::fabs(*in.lon) > 180) throw InputError("a longitude lies in [−180, 180]", name, 0, "lon");
+        in.source = text_of("source");
+        std::string when = text_of("time");
+        if (when.empty()) when = text_of("date");
+        if (!when.empty()) {
+            in.date = when.substr(0, 10);
+            (void)days_from_date(in.date, name);
+        }
+        return in;
+    }
+    std::istringstream stream(text);
+    const std::vector<Observation> rows = read_swing_csv(stream, name);
+    if (rows.size() != 1)
+        throw InputError(fmt::format("{} observations: actualize takes the one on the present course (binnacle "
+                                     "observe prints it)",
+                                     rows.size()),
+                         name);
+    const Observation& r = rows.front();
+    in.compass_course = r.compass_course_deg;
+    in.deviation = r.deviation_deg;
+    if (r.has_m_deviation) in.m_deviation = r.m_deviation_deg;
+    if (r.has_hk_ratio) in.hk_ratio = r.hk_ratio;
+    in.source = r.source;
+    return in;
+}
 
 using json = nlohmann::ordered_json;
 
@@ -55,26 +136,34 @@ Runner add_actualize(CLI::App& app) {
     auto o = std::make_shared<ActualizeOptions>();
     CLI::App* cmd = app.add_subcommand(
         "actualize", "the single-course method: restore B and C on one course (deviation + directive force)");
-    cmd->add_option("--course", o->course, "the compass course KK steered, e.g. 045 or 45.5")->required();
-    cmd->add_option("--deviation", o->deviation,
-                    "the deviation found on it by navigational means, e.g. 2.5E, 1W, -1.5")
-        ->required();
+    auto* course = cmd->add_option("--course", o->course, "the compass course KK steered, e.g. 045 or 45.5");
+    auto* deviation = cmd->add_option("--deviation", o->deviation,
+                                      "the deviation found on it by navigational means, e.g. 2.5E, 1W, -1.5");
+    cmd->add_flag("--h-wmm", o->h_wmm,
+                  "with --hk-nt: H ashore from WMM2025 at --lat/--lon on --date (standard error 140 nT unless "
+                  "--m-h-nt)");
+    cmd->add_option("--data-dir", o->data_dir, "with --h-wmm: the directory of the WMM files");
+    cmd->add_option("--observation", o->observation,
+                    "instead of --course/--deviation: what binnacle observe printed (its CSV line or --json; - for "
+                    "stdin); also gives --m-delta, --deviation-source, the date, position and H_k/H when it has them")
+        ->excludes(course)
+        ->excludes(deviation);
     o->table.add_to(*cmd, true);
     o->hk.add_to(*cmd);
     cmd->add_option("--m-delta", o->m_delta, "standard error of the deviation, degrees (e.g. 0.5)")
-        ->check(CLI::Range(0.0, 30.0));
-    cmd->add_option("--m-hk", o->m_hk, "relative standard error of H_k (e.g. 0.01 for 1 %)")->check(CLI::Range(0.0, 0.5));
-    cmd->add_option("--m-h", o->m_h, "relative standard error of H ashore")->check(CLI::Range(0.0, 0.5));
-    cmd->add_option("--m-lambda", o->m_lambda, "relative standard error of λ")->check(CLI::Range(0.0, 0.5));
+        ->check(finite_range(0.0, 30.0));
+    cmd->add_option("--m-hk", o->m_hk, "relative standard error of H_k (e.g. 0.01 for 1 %)")->check(finite_range(0.0, 0.5));
+    cmd->add_option("--m-h", o->m_h, "relative standard error of H ashore")->check(finite_range(0.0, 0.5));
+    cmd->add_option("--m-lambda", o->m_lambda, "relative standard error of λ")->check(finite_range(0.0, 0.5));
     cmd->add_flag("--table-errors", o->table_errors, "with --record: add the swing's standard errors of A, D, E");
     cmd->add_option("--earth-h", o->earth_H, "the Earth's H here, nT: corrector changes also in nT")
-        ->check(CLI::PositiveNumber);
+        ->check(finite_positive());
     cmd->add_flag("--alongside", o->alongside, "observed alongside a berth (the method is not to be trusted there)");
     cmd->add_flag("--ade-changed", o->ade_changed, "major repair, new engine, iron cargo since the full adjustment");
     cmd->add_option("--adjustment-date", o->adjustment_date, "date of the full adjustment, YYYY-MM-DD");
     cmd->add_option("--date", o->date, "date of this observation, YYYY-MM-DD (default today)");
     cmd->add_option("--max-age-years", o->max_age_years, "warn when the full adjustment is older (default 5)")
-        ->check(CLI::Range(0.0, 100.0));
+        ->check(finite_range(0.0, 100.0));
     cmd->add_option("--monte-carlo", o->monte_carlo, "also propagate the errors by N Monte Carlo trials")
         ->check(CLI::Range(0LL, 1'000'000'000LL));
     cmd->add_option("--seed", o->seed, "Monte Carlo seed (default 1)");
@@ -90,8 +179,8 @@ Runner add_actualize(CLI::App& app) {
     cmd->add_option("--deviation-source", o->deviation_source, "how δ was found: leading line, sun, gyro, ...");
     cmd->add_option("--corrector-moves", o->corrector_moves, "what was done with the correctors, in words");
     cmd->add_option("--note", o->note, "free text for the record");
-    cmd->add_option("--lat", o->lat, "latitude of the observation, degrees north positive")->check(CLI::Range(-90.0, 90.0));
-    cmd->add_option("--lon", o->lon, "longitude, degrees east positive")->check(CLI::Range(-180.0, 180.0));
+    cmd->add_option("--lat", o->lat, "latitude of the observation, degrees north positive")->check(finite_range(-90.0, 90.0));
+    cmd->add_option("--lon", o->lon, "longitude, degrees east positive")->check(finite_range(-180.0, 180.0));
     describe(*cmd,
              "  binnacle actualize --course 045 --deviation 2.9E --hk-ratio 0.951 --lambda 0.922 \\\n"
              "      --coefficients 0.29,1.02,-1.13,1.28,0.35 --m-delta 0.5 --m-hk 0.01 --m-h 0.01 --m-lambda 0.01\n"
@@ -100,19 +189,54 @@ Runner add_actualize(CLI::App& app) {
              "      --deflector-ashore 96.0,96.2 --deflector-aboard 91.3,91.5 --m-deflector 0.2 --json\n"
              "  binnacle actualize --record table.json --course 300 --deviation 1W \\\n"
              "      --period-ashore 12.10,12.14,12.08 --period-aboard 12.61,12.55,12.60 --m-period 0.05\n"
+             "  binnacle observe leading-line --front 54.405,18.6683 --rear 54.3992,18.6533 --compass-bearing 238.5 \\\n"
+             "      --compass-course 045 --variation 6.9E --json > obs.json\n"
+             "  binnacle actualize --observation obs.json --record table.json --hk-ratio 0.951\n"
              "  binnacle actualize --vessel 9074729 --course 045 --deviation 2.9E --hk-ratio 0.951 --m-delta 0.5 \\\n"
              "      --m-hk 0.01 --m-h 0.01 --m-lambda 0.01 --deviation-source \"leading line\" --observer \"2/O\"\n");
     return [o]() {
-        SingleCourseObservation obs;
-        try {
-            obs.compass_course_deg = Course::parse(o->course).degrees();
-        } catch (const InputError& e) {
-            throw e.with_context("--course", 0, "");
+        if (!o->observation.empty()) {
+            const ObservationInput in = read_observation(o->observation);
+            o->observed_course = in.compass_course;
+            o->observed_deviation = in.deviation;
+            if (!o->m_delta && in.m_deviation) o->m_delta = in.m_deviation;
+            if (o->deviation_source.empty()) o->deviation_source = in.source;
+            if (o->date.empty()) o->date = in.date;
+            if (!o->lat && in.lat) o->lat = in.lat;
+            if (!o->lon && in.lon) o->lon = in.lon;
+            if (in.hk_ratio && o->hk.none_given()) o->hk.ratio = in.hk_ratio;
+        } else if (o->course.empty() || o->deviation.empty()) {
+            throw InputError("give --course and --deviation, or --observation FILE (from binnacle observe)",
+                             o->course.empty() ? "--course" : "--deviation");
         }
-        try {
-            obs.deviation_deg = Correction::parse(o->deviation).degrees();
-        } catch (const InputError& e) {
-            throw e.with_context("--deviation", 0, "");
+        if (o->h_wmm) {
+            if (!o->hk.hk_nt) throw InputError("--h-wmm is the H ashore for a magnetometer's --hk-nt", "--h-wmm");
+            if (o->hk.h_nt) throw InputError("give --h-nt or --h-wmm, not both", "--h-wmm");
+            if (!o->lat || !o->lon) throw InputError("--h-wmm needs the position: --lat and --lon", "--h-wmm");
+            const GeomagneticModel model("wmm2025", o->data_dir.empty() ? GeomagneticModel::default_data_dir() : o->data_dir);
+            const std::string date = o->date.empty() ? iso_date_from_days(today_days()) : o->date;
+            (void)days_from_date(date, "--date");
+            const FieldElements f = model.field(*o->lat, *o->lon, 0.0, decimal_year_from_date(date));
+            o->hk.h_nt = f.H;
+            // NOAA's global RMS uncertainty of H in WMM2025 (docs/observations.md), unless given.
+            if (!(o->hk.m_h_nt > 0)) o->hk.m_h_nt = 140.0;
+            if (o->earth_H == std::nullopt) o->earth_H = f.H;
+        }
+        SingleCourseObservation obs;
+        if (o->observed_course) {
+            obs.compass_course_deg = *o->observed_course;
+            obs.deviation_deg = *o->observed_deviation;
+        } else {
+            try {
+                obs.compass_course_deg = Course::parse(o->course).degrees();
+            } catch (const InputError& e) {
+                throw e.with_context("--course", 0, "");
+            }
+            try {
+                obs.deviation_deg = Correction::parse(o->deviation).degrees();
+            } catch (const InputError& e) {
+                throw e.with_context("--deviation", 0, "");
+            }
         }
         std::optional<Coefficients> table_se;
         CompassTable table;

@@ -39,6 +39,8 @@ nlohmann::ordered_json analysis_json(const SwingAnalysis& a, const AnalyzeOption
     j["std_errors"] = a.std_errors ? to_json(to_degrees(*a.std_errors)) : json(nullptr);
     j["residual_rms"] = a.residual_rms_deg;
     j["sigma"] = a.sigma_deg ? json(*a.sigma_deg) : json(nullptr);
+    j["weighted"] = a.weighted_by_m_deviation;
+    if (a.weighted_by_m_deviation) j["m_deviation_mean"] = a.m_deviation_mean_deg;
     j["M"] = rad_to_deg(a.seed.M);
     j["N"] = a.seed.N;
     j["U"] = rad_to_deg(a.seed.U);
@@ -102,6 +104,10 @@ std::string analysis_text(const SwingAnalysis& a, const AnalyzeOptions& o) {
     s += fmt::format("\nResidual RMS {:.2f}\u00b0", a.residual_rms_deg);
     if (a.sigma_deg) s += fmt::format(", scatter of one observation {:.2f}\u00b0 ({} degrees of freedom)", *a.sigma_deg,
                                       a.observations - 5);
+    if (a.weighted_by_m_deviation)
+        s += fmt::format("\nWeighted by the stated standard errors (m_deviation); the scatter is that of an observation "
+                         "of standard error {:.2f}°",
+                         a.m_deviation_mean_deg);
     s += "\n";
     if (a.lambda) {
         const auto& l = *a.lambda;
@@ -141,11 +147,11 @@ Runner add_analyze(CLI::App& app) {
         ->required();
     cmd->add_flag("--json", o->json, "print one JSON object (the contract in the README)");
     cmd->add_option("--step", o->step, "table step in degrees of compass course (default 15)")
-        ->check(CLI::Range(0.1, 180.0));
+        ->check(finite_range(0.1, 180.0));
     cmd->add_option("--limit", o->limit, "largest acceptable residual deviation, degrees (default 3)")
-        ->check(CLI::Range(0.0, 180.0));
+        ->check(finite_range(0.0, 180.0));
     cmd->add_option("--flag-sigma", o->flag_sigma, "flag observations beyond this many sigma (default 3)")
-        ->check(CLI::Range(1.0, 100.0));
+        ->check(finite_range(1.0, 100.0));
     cmd->add_flag("--no-table", o->no_table, "leave the deviation table out");
     cmd->add_option("-o,--output", o->output, "write to this file (atomically) instead of standard output");
     describe(*cmd,

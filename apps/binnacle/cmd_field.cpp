@@ -22,13 +22,6 @@ struct FieldOptions {
     std::string output;
 };
 
-double today_decimal_year() {
-    const auto now = std::chrono::floor<std::chrono::days>(std::chrono::system_clock::now());
-    const std::chrono::year_month_day ymd{now};
-    return decimal_year_from_date(fmt::format("{:04d}-{:02d}-{:02d}", static_cast<int>(ymd.year()),
-                                              static_cast<unsigned>(ymd.month()), static_cast<unsigned>(ymd.day())));
-}
-
 template <class F>
 auto with_option(const char* option, F&& f) -> decltype(f()) {
     try {

@@ -227,10 +227,10 @@ Runner add_swing(CLI::App& app) {
     rec->add_option("--compass", o->compass, "compass name or #id (default: the vessel's standard compass)");
     rec->add_option("--date", o->date, "date of the swing, YYYY-MM-DD (default today)");
     rec->add_option("--place", o->place, "where, e.g. Szczecin swinging ground");
-    rec->add_option("--lat", o->lat, "latitude, degrees north positive")->check(CLI::Range(-90.0, 90.0));
-    rec->add_option("--lon", o->lon, "longitude, degrees east positive")->check(CLI::Range(-180.0, 180.0));
+    rec->add_option("--lat", o->lat, "latitude, degrees north positive")->check(finite_range(-90.0, 90.0));
+    rec->add_option("--lon", o->lon, "longitude, degrees east positive")->check(finite_range(-180.0, 180.0));
     rec->add_option("--adjuster", o->adjuster, "who adjusted and swung");
-    rec->add_option("--h-nt", o->h_nt, "Earth's H at the place, nT")->check(CLI::PositiveNumber);
+    rec->add_option("--h-nt", o->h_nt, "Earth's H at the place, nT")->check(finite_positive());
     rec->add_option("--z-nt", o->z_nt, "Earth's Z at the place, nT (down positive)");
     rec->add_option("--corrector", o->correctors,
                     "corrector state after adjustment, KIND;COUNT;SIDE;POSITION[;NOTE], repeatable, e.g. "
@@ -447,17 +447,17 @@ Runner add_status(CLI::App& app) {
     cmd->add_option("--date", o->date, "judge as of this date, YYYY-MM-DD (default today)");
     cmd->add_option("--actualization-period", o->s.actualization_period_years,
                     "years a table stays good after a check (default 1)")
-        ->check(CLI::Range(0.01, 20.0));
+        ->check(finite_range(0.01, 20.0));
     cmd->add_option("--adjustment-period", o->s.adjustment_period_years,
                     "years after which a full adjustment is due (default 2)")
-        ->check(CLI::Range(0.01, 20.0));
+        ->check(finite_range(0.01, 20.0));
     cmd->add_option("--max-prolongation", o->s.max_prolongation_years,
                     "years a table may be prolonged by actualizations at most (default 5, the seed's 4–5)")
-        ->check(CLI::Range(0.01, 20.0));
+        ->check(finite_range(0.01, 20.0));
     cmd->add_option("--drift-limit", o->s.drift_limit_deg, "warn above this |dB| or |dC|, degrees (default 2)")
-        ->check(CLI::Range(0.0, 90.0));
+        ->check(finite_range(0.0, 90.0));
     cmd->add_option("--accuracy-limit", o->s.accuracy_limit_deg, "warn above this m_dB or m_dC, degrees (default 1)")
-        ->check(CLI::Range(0.0, 90.0));
+        ->check(finite_range(0.0, 90.0));
     add_db_option(cmd, o->db);
     cmd->add_flag("--json", o->json, "print JSON");
     describe(*cmd, "  binnacle status --vessel 9074729\n  binnacle status --vessel 9074729 --adjustment-period 5 --json\n");

@@ -126,21 +126,21 @@ Runner add_simulate(CLI::App& app) {
                     "(degrees) and lambda; - for stdin");
     cmd->add_option("--coefficients", o->coefficients, "instead of --ship: exact coefficients A,B,C,D,E in degrees");
     cmd->add_option("--lambda", o->lambda, "with --coefficients: the shielding factor (default 1)")
-        ->check(CLI::Range(0.05, 5.0));
+        ->check(finite_range(0.05, 5.0));
     cmd->add_option("--H", o->H, "Earth's horizontal intensity, nT (default 18000)")
-        ->check(CLI::PositiveNumber)
+        ->check(finite_positive())
         ->each([o](const std::string&) { o->H_given = true; });
     cmd->add_option("--Z", o->Z, "Earth's vertical intensity, nT, positive down (default 45000)")
         ->each([o](const std::string&) { o->Z_given = true; });
     auto* courses = cmd->add_option("--courses", o->courses, "comma-separated courses in degrees, e.g. 0,45,90");
     cmd->add_option("--step", o->step, "instead of --courses: every STEP degrees from 000 (default 45)")
-        ->check(CLI::Range(0.01, 180.0))
+        ->check(finite_range(0.01, 180.0))
         ->excludes(courses);
     cmd->add_flag("--magnetic", o->magnetic, "the courses are magnetic courses (default: compass courses)");
     cmd->add_option("--noise-deviation", o->noise_deviation, "Gaussian noise on the deviation, degrees (sd)")
-        ->check(CLI::Range(0.0, 30.0));
+        ->check(finite_range(0.0, 30.0));
     cmd->add_option("--noise-hk", o->noise_hk, "Gaussian noise on H_k/H, relative sd (0.01 = 1 %)")
-        ->check(CLI::Range(0.0, 0.5));
+        ->check(finite_range(0.0, 0.5));
     cmd->add_option("--seed", o->seed, "random seed for the noise (default 1)");
     cmd->add_flag("--no-hk", o->no_hk, "leave out the hk_ratio column");
     cmd->add_flag("--json", o->json, "print JSON: the ship's exact coefficients, lambda and the observations");

@@ -25,7 +25,7 @@ Runner add_study(CLI::App& app) {
     sc->add_option("--trials", o->study.trials, "Monte Carlo trials per course (default 2000)")
         ->check(CLI::Range(10L, 1000000L));
     sc->add_option("--seed", o->study.seed, "random seed (default 1)");
-    sc->add_option("--step", o->study.step_deg, "course step, degrees (default 5)")->check(CLI::Range(1.0, 90.0));
+    sc->add_option("--step", o->study.step_deg, "course step, degrees (default 5)")->check(finite_range(1.0, 90.0));
     sc->add_option("--update", o->update,
                    "replace the part between <!-- study:begin --> and <!-- study:end --> of this Markdown file");
     sc->add_option("-o,--output", o->output, "write to this file (atomically) instead of standard output");

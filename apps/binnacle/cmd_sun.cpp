@@ -1,5 +1,7 @@
 // binnacle sun: the sun's true azimuth and altitude (ERFA) at a place and UTC instant, and with a compass
 // bearing of the sun, the compass error and deviation (time-azimuth method).
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <iostream>
 
@@ -44,7 +46,7 @@ Runner add_sun(CLI::App& app) {
                     "height of the eye above the WGS84 ellipsoid, metres (default 0)");
     cmd->add_option("--compass-bearing", o->compass_bearing,
                     "compass bearing of the sun's centre taken at --time, e.g. 123.5");
-    cmd->add_option("--variation", o->variation, "variation for the deviation, e.g. 3W, 2.5E (default 0)");
+    cmd->add_option("--variation", o->variation, "variation for the deviation, e.g. 3W, 2.5E, or WMM (WMM2025 here and then; default 0)");
     cmd->add_flag("--json", o->json, "print JSON");
     cmd->add_option("-o,--output", o->output, "write to this file (atomically) instead of standard output");
     describe(*cmd,
@@ -68,9 +70,18 @@ Runner add_sun(CLI::App& app) {
         if (have_bearing) {
             bearing =
                 sun_option("--compass-bearing", [&] { return Course::parse(o->compass_bearing).degrees(); });
-            if (!o->variation.empty())
+            std::string v = o->variation;
+            std::transform(v.begin(), v.end(), v.begin(), [](unsigned char ch) { return std::tolower(ch); });
+            if (v == "wmm" || v == "wmm2025") {
+                const GeomagneticModel model("wmm2025", GeomagneticModel::default_data_dir());
+                const std::string date = fmt::format("{:04d}-{:02d}-{:02d}", t.year, t.month, t.day);
+                variation = sun_option("--variation", [&] {
+                    return model.field(lat, lon, o->height_m, decimal_year_from_date(date)).declination;
+                });
+            } else if (!o->variation.empty()) {
                 variation =
                     sun_option("--variation", [&] { return Correction::parse(o->variation).degrees(); });
+            }
         }
         const double compass_error = wrap_180(s.azimuth - bearing);
         const double deviation = wrap_180(compass_error - variation);

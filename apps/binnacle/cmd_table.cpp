@@ -28,11 +28,11 @@ Runner add_table(CLI::App& app) {
     cmd->add_option("--coefficients", o->coefficients,
                     "A,B,C,D,E in degrees (exact x 180/pi, as analyze prints them); E/W notation allowed");
     cmd->add_option("--step", o->step, "course step in degrees; must divide 360 (default 15)")
-        ->check(CLI::Range(0.1, 180.0));
+        ->check(finite_range(0.1, 180.0));
     cmd->add_option("--by", o->by, "enter the table with the compass course (default) or the magnetic course")
         ->check(CLI::IsMember({"compass", "magnetic"}));
     cmd->add_option("--limit", o->limit, "largest acceptable deviation, degrees (default 3, the Register's)")
-        ->check(CLI::Range(0.0, 180.0));
+        ->check(finite_range(0.0, 180.0));
     cmd->add_option("--decimals", o->decimals, "decimals in the text table (default 1)")->check(CLI::Range(0, 4));
     auto* j = cmd->add_flag("--json", o->json, "print a JSON array of {compass_course, deviation, magnetic_course}");
     cmd->add_flag("--csv", o->csv, "print CSV: compass_course,deviation,magnetic_course")->excludes(j);

@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
            act = add_actualize(app), acc = add_accuracy(app), stu = add_study(app), ves = add_vessel(app),
            cmp = add_compass_cmd(app), swi = add_swing(app), his = add_history(app), exp = add_export(app),
            imp = add_import(app), sta = add_status(app), fld = add_field(app),
-           sun = add_sun(app);
+           sun = add_sun(app), obs = add_observe(app), lat = add_latitude(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -58,6 +58,8 @@ int main(int argc, char** argv) {
             if (name == "import") return imp();
             if (name == "status") return sta();
             if (name == "field") return fld();
+            if (name == "observe") return obs();
+            if (name == "latitude") return lat();
             if (name == "sun") return sun();
         }
         return exit_failure;

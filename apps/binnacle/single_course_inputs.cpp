@@ -80,20 +80,20 @@ void HkOptions::add_to(CLI::App& cmd) {
     auto* db = cmd.add_option("--deflector-aboard", deflector_aboard, "deflector readings aboard, same deflector")
                    ->delimiter(',');
     cmd.add_option("--m-deflector", m_deflector, "standard error of one deflector reading (scale units)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(finite_non_negative());
     auto* pa = cmd.add_option("--period-ashore", period_ashore, "periods of oscillation of the card ashore, s")
                    ->delimiter(',');
     auto* pb = cmd.add_option("--period-aboard", period_aboard, "periods of oscillation aboard, s")->delimiter(',');
-    cmd.add_option("--m-period", m_period, "standard error of one timed period, s")->check(CLI::NonNegativeNumber);
+    cmd.add_option("--m-period", m_period, "standard error of one timed period, s")->check(finite_non_negative());
     auto* hk = cmd.add_option("--hk-nt", hk_nt, "horizontal intensity at the compass from a magnetometer, nT");
     auto* h = cmd.add_option("--h-nt", h_nt, "horizontal intensity H ashore, nT (magnetometer or model)");
-    cmd.add_option("--m-hk-nt", m_hk_nt, "standard error of --hk-nt, nT")->check(CLI::NonNegativeNumber);
-    cmd.add_option("--m-h-nt", m_h_nt, "standard error of --h-nt, nT")->check(CLI::NonNegativeNumber);
+    cmd.add_option("--m-hk-nt", m_hk_nt, "standard error of --hk-nt, nT")->check(finite_non_negative());
+    cmd.add_option("--m-h-nt", m_h_nt, "standard error of --h-nt, nT")->check(finite_non_negative());
     da->needs(db);
     db->needs(da);
     pa->needs(pb);
     pb->needs(pa);
-    hk->needs(h);
+    (void)h;  // --hk-nt needs --h-nt (or, in actualize, --h-wmm): checked in load()
     r->excludes(da)->excludes(db)->excludes(pa)->excludes(pb)->excludes(hk);
     da->excludes(pa)->excludes(pb)->excludes(hk);
     db->excludes(pa)->excludes(pb)->excludes(hk);
@@ -106,7 +106,10 @@ DirectiveForceRatio HkOptions::load(double m_hk, double m_h) const {
         if (ratio) return ratio_from_value(*ratio, m_hk, m_h);
         if (!deflector_ashore.empty()) return ratio_from_deflector(deflector_ashore, deflector_aboard, m_deflector);
         if (!period_ashore.empty()) return ratio_from_periods(period_ashore, period_aboard, m_period);
-        if (hk_nt) return ratio_from_intensities(*hk_nt, *h_nt, m_hk_nt, m_h_nt);
+        if (hk_nt) {
+            if (!h_nt) throw InputError("needs H ashore: --h-nt (or, in actualize, --h-wmm)", {}, 0, "hk_nt");
+            return ratio_from_intensities(*hk_nt, *h_nt, m_hk_nt, m_h_nt);
+        }
     } catch (const InputError& e) {
         std::string opt = e.field().empty() ? std::string("hk-ratio") : e.field();
         for (char& ch : opt) ch = ch == '_' ? '-' : static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));

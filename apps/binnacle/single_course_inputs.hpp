@@ -33,6 +33,11 @@ struct HkOptions {
     std::optional<double> hk_nt, h_nt;
     double m_hk_nt = 0, m_h_nt = 0;
     void add_to(CLI::App& cmd);
+    /// True when none of the forms was given.
+    bool none_given() const {
+        return !ratio && deflector_ashore.empty() && deflector_aboard.empty() && period_ashore.empty() &&
+               period_aboard.empty() && !hk_nt && !h_nt;
+    }
     /// The ratio and its errors; `m_hk`/`m_h` (relative) apply to the plain ratio form.
     DirectiveForceRatio load(double m_hk, double m_h) const;
 };

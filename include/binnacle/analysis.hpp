@@ -62,12 +62,18 @@ struct SwingAnalysis {
     std::optional<ClassicalCoefficients> classical;      ///< when the 8 courses are present
     std::optional<ClassicalCoefficients> classical_four; ///< when the 4 cardinal courses are present
     SeedConstants seed;                        ///< M, N, U, V from the exact A, D, E
+    /// True when every observation stated its standard error (m_deviation) and the fit weighted each by
+    /// 1/m²; sigma_deg is then the scatter of an observation of standard error m_deviation_mean_deg
+    /// (√(n/Σm⁻²)), and the standard errors scale with the scatter actually found (a posteriori).
+    bool weighted_by_m_deviation = false;
+    double m_deviation_mean_deg = 0;
     std::vector<std::string> warnings;
 };
 
 /// Analyses a swing. Least squares of the exact model: eq. (1) is linear in A..E once δ is observed, so
 /// the fit is linear (a first unweighted pass, then rows weighted by 1/∂eq.(1)/∂δ so that the residuals are
-/// radians of δ). Standard errors from σ²(WᵀW)⁻¹ with σ² = Σr²/(n − 5).
+/// radians of δ, and by 1/mᵢ when every observation states its standard error mᵢ). Standard errors from
+/// σ²(WᵀW)⁻¹ with σ² = Σ(wᵢrᵢ)²/(n − 5).
 /// Throws InputError for a set that cannot determine five coefficients: fewer than 5 distinct headings,
 /// or all headings within one half circle.
 SwingAnalysis analyze_swing(std::span<const Observation> observations, const AnalysisOptions& options = {});

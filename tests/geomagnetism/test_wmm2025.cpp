@@ -115,6 +115,45 @@ TEST(Wmm2025, AnnualChangesMatchTheDifferenceOverAYear) {
 
 // NOAA's report rows give the annual change of D at 80°N 0°E, 2025.0, as about +0.52°/year (the
 // declination goes from 1.28° to 2.59° in 2.5 years): check the sign and size.
+// NOAA's secular-variation columns of the same report table (nT/yr, 0.1; °/yr, 0.01), as transcribed from
+// WMM2025testvalues.pdf in GeoMagSharp's tests/GeoMagSharp.Tests/WMM2025ValidationTest.cs (its main-field
+// rows there agree with report_rows above digit for digit). Checked to half the printed precision (plus
+// 1e-9 for the decimal rounding of the printed value itself).
+struct SvRow {
+    double year, height_km, lat, lon;
+    double Xdot, Ydot, Zdot, Hdot, Fdot, Idot, Ddot;
+};
+constexpr SvRow sv_rows[] = {
+    {2025.0, 0, 80, 0, -8.3, 59.5, 31.1, -7.0, 30.1, 0.01, 0.52},
+    {2025.0, 0, 0, 120, 9.5, -23.1, 79.4, 9.6, -11.2, 0.11, -0.03},
+    {2025.0, 0, -80, 240, 33.3, -8.6, 95.5, 4.0, -89.6, 0.03, -0.12},
+    {2025.0, 100, 80, 0, -7.7, 56.5, 28.7, -6.9, 27.6, 0.01, 0.52},
+    {2025.0, 100, 0, 120, 9.2, -21.0, 72.9, 9.2, -10.0, 0.11, -0.03},
+    {2025.0, 100, -80, 240, 30.6, -8.0, 89.2, 3.9, -83.8, 0.03, -0.11},
+    {2027.5, 0, 80, 0, -8.3, 59.5, 31.1, -5.6, 30.3, 0.01, 0.53},
+    {2027.5, 0, 0, 120, 9.5, -23.1, 79.4, 9.6, -10.7, 0.11, -0.03},
+    {2027.5, 0, -80, 240, 33.3, -8.6, 95.5, 4.2, -89.5, 0.04, -0.12},
+    {2027.5, 100, 80, 0, -7.7, 56.5, 28.7, -5.6, 27.8, 0.01, 0.52},
+    {2027.5, 100, 0, 120, 9.2, -21.0, 72.9, 9.3, -9.7, 0.11, -0.03},
+    {2027.5, 100, -80, 240, 30.6, -8.0, 89.2, 4.0, -83.7, 0.03, -0.11},
+};
+
+TEST(Wmm2025NoaaTestValues, SecularVariationToPrintedPrecision) {
+    for (const SvRow& r : sv_rows) {
+        const FieldElements f = wmm().field(r.lat, r.lon, 1000.0 * r.height_km, r.year);
+        const std::string where = testing::PrintToString(r.year) + " " + testing::PrintToString(r.height_km) +
+                                  " km " + testing::PrintToString(r.lat) + " " + testing::PrintToString(r.lon);
+        constexpr double nT = 0.05 + 1e-9, deg = 0.005 + 1e-9;
+        EXPECT_NEAR(f.X_per_year, r.Xdot, nT) << where;
+        EXPECT_NEAR(f.Y_per_year, r.Ydot, nT) << where;
+        EXPECT_NEAR(f.Z_per_year, r.Zdot, nT) << where;
+        EXPECT_NEAR(f.H_per_year, r.Hdot, nT) << where;
+        EXPECT_NEAR(f.F_per_year, r.Fdot, nT) << where;
+        EXPECT_NEAR(f.inclination_per_year, r.Idot, deg) << where;
+        EXPECT_NEAR(f.declination_per_year, r.Ddot, deg) << where;
+    }
+}
+
 TEST(Wmm2025, DeclinationChangeAgreesWithTheTable) {
     const FieldElements f = wmm().field(80, 0, 0, 2025.0);
     EXPECT_NEAR(f.declination_per_year, (2.59 - 1.28) / 2.5, 0.01);
