@@ -58,6 +58,7 @@ add_library(binnacle
   src/heading_reference.cpp
   src/latitude.cpp
   src/swing_csv.cpp
+  src/heel.cpp
 )
 target_include_directories(binnacle PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

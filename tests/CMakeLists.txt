@@ -32,3 +32,4 @@ add_subdirectory(sun)
 # Deviation at sea: bearings and leading lines on WGS84 geodesics, heading references, observe, latitude.
 add_subdirectory(observe)
 add_subdirectory(latitude)
+add_subdirectory(heel)

@@ -9,7 +9,7 @@
 // The card's north lies along (X', Y'), so the compass course is KK = −atan2(Y', X'), the deviation
 // δ = θ − KK and H_k = √(X'² + Y'²). Nothing here uses the coefficients A..E: the simulator computes
 // from the physics, and the model of model.hpp is checked against it.
-// (The third equation, Z' = gX + hY + (1 + k)Z + R, and heel come with the full adjustment.)
+// (The third equation, Z' = gX + hY + (1 + k)Z + R, and heel: binnacle/heel.hpp.)
 #pragma once
 
 #include <cstdint>
