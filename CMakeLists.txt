@@ -59,6 +59,7 @@ add_library(binnacle
   src/latitude.cpp
   src/swing_csv.cpp
   src/heel.cpp
+  src/correctors.cpp
 )
 target_include_directories(binnacle PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

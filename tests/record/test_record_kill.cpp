@@ -417,6 +417,9 @@ protected:
             }
         });
         writer.run_for(seconds * 1000.0);
+        // On a loaded machine (CI on two cores, sanitizers) the readers may have finished few reads in that
+        // time: keep the writer writing, up to a minute more, until they have read enough to prove something.
+        for (int extra = 0; log.reads.load() < 5 && extra < 120; ++extra) writer.run_for(500.0);
         stop = true;
         for (auto& t : readers) t.join();
         writer.signal(SIGKILL);
