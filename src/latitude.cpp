@@ -15,6 +15,7 @@
 #include "binnacle/error.hpp"
 #include "binnacle/geomagnetism.hpp"
 #include "binnacle/model.hpp"
+#include "curve_maximum.hpp"
 
 namespace binnacle {
 
@@ -299,35 +300,7 @@ TableChange table_change(const Coefficients& from, const Coefficients& to) {
         const double k = deg_to_rad(kk_deg);
         return wrap_pi(deviation_on_compass_course(to, k) - deviation_on_compass_course(from, k));
     };
-    double best = -1, at = 0;
-    for (int i = 0; i < 3600; ++i) {
-        const double k = i * 0.1, v = std::fabs(diff(k));
-        if (v > best) {
-            best = v;
-            at = k;
-        }
-    }
-    double lo = at - 0.1, hi = at + 0.1;
-    const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-    auto absdiff = [&](double k) { return std::fabs(diff(k)); };
-    double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), f1 = absdiff(x1), f2 = absdiff(x2);
-    for (int it = 0; it < 60; ++it) {
-        if (f1 > f2) {
-            hi = x2;
-            x2 = x1;
-            f2 = f1;
-            x1 = hi - g * (hi - lo);
-            f1 = absdiff(x1);
-        } else {
-            lo = x1;
-            x1 = x2;
-            f1 = f2;
-            x2 = lo + g * (hi - lo);
-            f2 = absdiff(x2);
-        }
-    }
-    double kk = 0.5 * (lo + hi);
-    if (absdiff(kk) < best) kk = at;  // never worse than the grid
+    const double kk = detail::course_of_largest(diff);
     TableChange t;
     t.compass_course_deg = wrap_360(kk);
     t.change_deg = rad_to_deg(diff(kk));

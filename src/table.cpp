@@ -8,6 +8,7 @@
 #include "binnacle/angle.hpp"
 #include "binnacle/error.hpp"
 #include "binnacle/model.hpp"
+#include "curve_maximum.hpp"
 
 namespace binnacle {
 
@@ -41,28 +42,11 @@ std::vector<TableRow> deviation_table(const Coefficients& c, double step_deg, Ta
 }
 
 LargestDeviation largest_deviation(const Coefficients& c, double limit_deg) {
-    auto absdev = [&](double kk_deg) { return std::fabs(deviation_on_compass_course(c, deg_to_rad(kk_deg))); };
-    double best = -1, at = 0;
-    for (int i = 0; i < 3600; ++i) {
-        const double k = i * 0.1, v = absdev(k);
-        if (v > best) { best = v; at = k; }
-    }
-    // Golden-section refinement within ±0.1° of the grid maximum.
-    double lo = at - 0.1, hi = at + 0.1;
-    const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-    double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), f1 = absdev(x1), f2 = absdev(x2);
-    for (int it = 0; it < 60; ++it) {
-        if (f1 > f2) { hi = x2; x2 = x1; f2 = f1; x1 = hi - g * (hi - lo); f1 = absdev(x1); }
-        else { lo = x1; x1 = x2; f1 = f2; x2 = lo + g * (hi - lo); f2 = absdev(x2); }
-    }
-    const double kk = wrap_360(0.5 * (lo + hi));
+    const double kk = wrap_360(
+        detail::course_of_largest([&](double kk_deg) { return deviation_on_compass_course(c, deg_to_rad(kk_deg)); }));
     LargestDeviation out;
     out.compass_course_deg = kk;
     out.deviation_deg = rad_to_deg(deviation_on_compass_course(c, deg_to_rad(kk)));
-    if (std::fabs(out.deviation_deg) < rad_to_deg(best)) {  // the grid point was better (flat top)
-        out.compass_course_deg = wrap_360(at);
-        out.deviation_deg = rad_to_deg(deviation_on_compass_course(c, deg_to_rad(at)));
-    }
     out.limit_deg = limit_deg;
     out.within_limit = std::fabs(out.deviation_deg) <= limit_deg;
     return out;

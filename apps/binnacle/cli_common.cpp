@@ -79,6 +79,41 @@ double today_decimal_year() {
                                               static_cast<unsigned>(ymd.month()), static_cast<unsigned>(ymd.day())));
 }
 
+GeoPosition parse_position(const std::string& lat, const std::string& lon, const std::string& option) {
+    GeoPosition p;
+    try {
+        p.lat_deg = parse_latitude(lat);
+    } catch (const InputError& e) {
+        throw InputError(e.reason(), option, 0, "latitude");
+    }
+    try {
+        p.lon_deg = wrap_180(parse_longitude(lon));
+    } catch (const InputError& e) {
+        throw InputError(e.reason(), option, 0, "longitude");
+    }
+    return p;
+}
+
+GeoPosition parse_position(const std::string& text, const std::string& option) {
+    const auto comma = text.find(',');
+    if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos)
+        throw InputError(fmt::format("expected LAT,LON (e.g. \"54°21'N,18°39'E\" or 54.35,18.65), got \"{}\"",
+                                     text.size() > 60 ? text.substr(0, 60) + "..." : text),
+                         option);
+    auto trimmed = [](std::string t) {
+        const char* ws = " \t\r\n";
+        const auto b = t.find_first_not_of(ws);
+        return b == std::string::npos ? std::string() : t.substr(b, t.find_last_not_of(ws) - b + 1);
+    };
+    return parse_position(trimmed(text.substr(0, comma)), trimmed(text.substr(comma + 1)), option);
+}
+
+bool names_wmm(const std::string& text) {
+    std::string t;
+    for (char c : text) t += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return t == "wmm" || t == "wmm2025";
+}
+
 std::string display_name(const std::string& name) { return name == "-" ? "stdin" : name; }
 
 std::string read_input(const std::string& name, std::size_t max_bytes) {

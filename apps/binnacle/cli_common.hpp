@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "binnacle/bearing.hpp"
 #include "binnacle/coefficients.hpp"
 #include "binnacle/error.hpp"
 
@@ -72,6 +73,28 @@ CLI::Validator finite_non_negative();
 /// Today (UTC, 00:00) as a decimal year, NOAA's convention (binnacle::decimal_year_from_date): the default
 /// date of the commands that use the WMM.
 double today_decimal_year();
+
+/// Runs `f`, the parser of one option's text: an InputError gets the option's name as its source (unless
+/// it has one), and a DomainError becomes an InputError naming the option.
+template <class F>
+auto with_option(const std::string& option, F&& f) -> decltype(f()) {
+    try {
+        return f();
+    } catch (const InputError& e) {
+        throw e.with_context(option, 0, "");
+    } catch (const DomainError& e) {
+        throw InputError(e.what(), option);
+    }
+}
+
+/// A position from one option's text "LAT,LON" ("54°21'N,18°39'E", "54.35,18.65"), or from its two parts;
+/// the longitude reduced to [−180, 180). Throws InputError naming `option` and the field
+/// ("latitude"/"longitude").
+GeoPosition parse_position(const std::string& text, const std::string& option);
+GeoPosition parse_position(const std::string& lat, const std::string& lon, const std::string& option);
+
+/// True when a --variation text asks for the World Magnetic Model: "WMM" or "WMM2025", any case.
+bool names_wmm(const std::string& text);
 
 /// Adds the formatter and footer common to every subcommand (examples in --help).
 void describe(CLI::App& app, const std::string& examples);

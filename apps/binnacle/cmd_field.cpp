@@ -22,15 +22,6 @@ struct FieldOptions {
     std::string output;
 };
 
-template <class F>
-auto with_option(const char* option, F&& f) -> decltype(f()) {
-    try {
-        return f();
-    } catch (const InputError& e) {
-        throw e.with_context(option, 0, "");
-    }
-}
-
 std::string latlon_text(double v, char pos, char neg) {
     const double a = std::abs(v);
     double deg = std::floor(a);

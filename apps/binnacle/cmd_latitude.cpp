@@ -36,17 +36,6 @@ struct LatitudeOptions {
     std::string output;
 };
 
-template <class F>
-auto in_option(const std::string& option, F&& f) -> decltype(f()) {
-    try {
-        return f();
-    } catch (const InputError& e) {
-        throw e.with_context(option, 0, "");
-    } catch (const DomainError& e) {
-        throw InputError(e.what(), option);
-    }
-}
-
 std::string trim(const std::string& s) {
     const char* ws = " \t\r\n";
     const auto b = s.find_first_not_of(ws);
@@ -89,30 +78,6 @@ double parse_coefficient(const std::string& text, const std::string& option, con
     } catch (const InputError& e) {
         throw InputError(e.reason(), option, 0, field);
     }
-}
-
-GeoPosition parse_position(const std::string& lat, const std::string& lon, const std::string& option) {
-    GeoPosition p;
-    try {
-        p.lat_deg = parse_latitude(lat);
-    } catch (const InputError& e) {
-        throw InputError(e.reason(), option, 0, "latitude");
-    }
-    try {
-        p.lon_deg = wrap_180(parse_longitude(lon));
-    } catch (const InputError& e) {
-        throw InputError(e.reason(), option, 0, "longitude");
-    }
-    return p;
-}
-
-GeoPosition parse_position_pair(const std::string& text, const std::string& option) {
-    const auto f = split_commas(text);
-    if (f.size() != 2)
-        throw InputError(
-            fmt::format("expected LAT,LON (e.g. \"54°21'N,18°39'E\" or 54.35,18.65), got \"{}\"", text),
-            option);
-    return parse_position(f[0], f[1], option);
 }
 
 struct PlaceInput {
@@ -350,15 +315,15 @@ Runner add_latitude(CLI::App& app) {
         // --- inputs, every one checked before anything is computed -----------------------------------
         std::optional<Coefficients> record_se;
         const CompassTable table = o->table.load(true, o->table.record.empty() ? nullptr : &record_se);
-        const GeoPosition here = parse_position_pair(o->at, "--at");
+        const GeoPosition here = parse_position(o->at, "--at");
         const double t = o->date.empty() ? today_decimal_year()
-                                         : in_option("--date", [&] { return parse_decimal_year(o->date); });
+                                         : with_option("--date", [&] { return parse_decimal_year(o->date); });
         std::vector<PlaceInput> others;
         for (std::size_t i = 0; i < o->places.size(); ++i)
             others.push_back(parse_place(o->places[i], fmt::format("--place {}", i + 1)));
         std::vector<GeoPosition> route{here};
         for (std::size_t i = 0; i < o->to.size(); ++i)
-            route.push_back(parse_position_pair(o->to[i], fmt::format("--to {}", i + 1)));
+            route.push_back(parse_position(o->to[i], fmt::format("--to {}", i + 1)));
         std::optional<std::pair<double, double>> fraction;
         if (!o->induced_fraction.empty()) {
             if (!others.empty())
@@ -437,8 +402,8 @@ Runner add_latitude(CLI::App& app) {
         // --- the places and their fields --------------------------------------------------------------
         const std::string table_source =
             o->table.record.empty() ? "--coefficients" : display_name(o->table.record);
-        (void)in_option(table_source, [&] { return deviation_table(table.coefficients, 10.0); });
-        const EarthField field_here = in_option("--at", [&] { return earth_field_at(model, here, t); });
+        (void)with_option(table_source, [&] { return deviation_table(table.coefficients, 10.0); });
+        const EarthField field_here = with_option("--at", [&] { return earth_field_at(model, here, t); });
         std::vector<SemicircularAtPlace> places;
         std::vector<double> place_dates{t};
         std::vector<GeoPosition> place_positions{here};
@@ -457,7 +422,7 @@ Runner add_latitude(CLI::App& app) {
             const std::string option = fmt::format("--place {}", i + 1);
             const double year = others[i].date.value_or(t);
             SemicircularAtPlace p;
-            p.field = in_option(option, [&] { return earth_field_at(model, others[i].position, year); });
+            p.field = with_option(option, [&] { return earth_field_at(model, others[i].position, year); });
             p.B = deg_to_rad(others[i].B_deg);
             p.C = deg_to_rad(others[i].C_deg);
             if (others[i].B_se_deg) {
@@ -474,7 +439,7 @@ Runner add_latitude(CLI::App& app) {
         std::vector<Scenario> scenarios;
         if (!others.empty()) {
             mode = "split";
-            scenarios.push_back(make_scenario("split", "split (least squares)", in_option("--place", [&] {
+            scenarios.push_back(make_scenario("split", "split (least squares)", with_option("--place", [&] {
                                                   return split_permanent_induced(places, table.lambda);
                                               })));
         } else if (fraction) {
@@ -483,14 +448,14 @@ Runner add_latitude(CLI::App& app) {
                 "induced_fraction",
                 fmt::format("assumed induced fraction {}/{} of B/C", format_number(fraction->first, 2),
                             format_number(fraction->second, 2)),
-                in_option("--induced-fraction", [&] {
+                with_option("--induced-fraction", [&] {
                     return split_by_induced_fraction(places[0], table.lambda, fraction->first,
                                                      fraction->second);
                 })));
         } else {
             mode = "bracket";
             const OnePlaceBracket b =
-                in_option("--at", [&] { return bracket_one_place(places[0], table.lambda); });
+                with_option("--at", [&] { return bracket_one_place(places[0], table.lambda); });
             scenarios.push_back(
                 make_scenario("all_permanent", "all-permanent (B, C ∝ 1/H)", b.all_permanent));
             scenarios.push_back(make_scenario("all_induced", "all-induced (B, C ∝ Z/H)", b.all_induced));
@@ -500,7 +465,7 @@ Runner add_latitude(CLI::App& app) {
             route.size() > 1 ? std::optional<GeoPosition>(route.back()) : std::nullopt;
         std::optional<EarthField> field_dest;
         if (dest)
-            field_dest = in_option(fmt::format("--to {}", o->to.size()),
+            field_dest = with_option(fmt::format("--to {}", o->to.size()),
                                    [&] { return earth_field_at(model, *dest, t); });
         VoyageOptions vo;
         vo.decimal_year = t;
@@ -522,7 +487,7 @@ Runner add_latitude(CLI::App& app) {
                         "at the destination the compass as predicted cannot show every course");
                 }
                 s.voyage =
-                    in_option("--to", [&] { return forecast_voyage(model, table, s.split, route, vo); });
+                    with_option("--to", [&] { return forecast_voyage(model, table, s.split, route, vo); });
                 for (const auto& w : s.voyage->warnings) s.warnings.push_back(w);
             }
         }

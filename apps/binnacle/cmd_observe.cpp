@@ -27,16 +27,6 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-/// Runs f; an InputError without a source is given the option's name.
-template <class F>
-auto option_value(const char* option, F&& f) -> decltype(f()) {
-    try {
-        return f();
-    } catch (const InputError& e) {
-        throw e.with_context(option, 0, "");
-    }
-}
-
 /// Options every observation method shares.
 struct Common {
     std::string compass_course, variation, date, data_dir;
@@ -70,26 +60,12 @@ struct Common {
     }
 };
 
-/// "54°21.5'N,18°39.8'E" or "54.36,18.66": latitude, comma, longitude.
-GeoPosition parse_position(const std::string& text, const char* option) {
-    const auto comma = text.find(',');
-    if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos)
-        throw InputError(fmt::format("\"{}\" is not a position: give LAT,LON, e.g. 54°21.5'N,18°39.8'E or "
-                                     "54.358,18.663",
-                                     text.size() > 60 ? text.substr(0, 60) + "..." : text),
-                         option);
-    GeoPosition p;
-    p.lat_deg = option_value(option, [&] { return parse_latitude(text.substr(0, comma)); });
-    p.lon_deg = wrap_180(option_value(option, [&] { return parse_longitude(text.substr(comma + 1)); }));
-    return p;
-}
-
 double parse_latitude_option(const std::string& text) {
-    return option_value("--lat", [&] { return parse_latitude(text); });
+    return with_option("--lat", [&] { return parse_latitude(text); });
 }
 
 double parse_course_option(const std::string& text, const char* option) {
-    return option_value(option, [&] { return Course::parse(text).degrees(); });
+    return with_option(option, [&] { return Course::parse(text).degrees(); });
 }
 
 struct Variation {
@@ -98,24 +74,18 @@ struct Variation {
     std::optional<FieldElements> field;
 };
 
-bool is_wmm(const std::string& text) {
-    std::string t;
-    for (char c : text) t += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return t == "wmm" || t == "wmm2025";
-}
-
 /// The variation: as given, or from WMM2025 at `where` and `year` (its declination and, unless
 /// --m-variation, NOAA's declination uncertainty √(0.26² + (5400 nT/H)²) degrees).
 Variation resolve_variation(const Common& c, const std::optional<GeoPosition>& where, double year,
                             std::vector<std::string>& warnings) {
     Variation v;
-    if (is_wmm(c.variation)) {
+    if (names_wmm(c.variation)) {
         if (!where)
             throw InputError("--variation WMM needs the position of the observation (--lat/--lon)", "--variation");
         const std::string dir = c.data_dir.empty() ? GeomagneticModel::default_data_dir() : c.data_dir;
         const GeomagneticModel model("wmm2025", dir);
         const FieldElements f =
-            option_value("--variation", [&] { return model.field(where->lat_deg, where->lon_deg, 0.0, year); });
+            with_option("--variation", [&] { return model.field(where->lat_deg, where->lon_deg, 0.0, year); });
         v.deg = f.declination;
         v.m_deg = c.m_variation >= 0 ? c.m_variation : std::hypot(0.26, 5400.0 / f.H);
         v.how = fmt::format("WMM2025 at {}, {:.3f}", format_position(*where), year);
@@ -125,7 +95,7 @@ Variation resolve_variation(const Common& c, const std::optional<GeoPosition>& w
                                            "variation and the compass itself are unreliable",
                                            f.H));
     } else {
-        v.deg = option_value("--variation", [&] { return Correction::parse(c.variation).degrees(); });
+        v.deg = with_option("--variation", [&] { return Correction::parse(c.variation).degrees(); });
         if (std::fabs(v.deg) > 180) throw InputError("a variation is at most 180°", "--variation");
         v.m_deg = c.m_variation >= 0 ? c.m_variation : 0.0;
         v.how = "given";
@@ -142,7 +112,7 @@ std::string iso_date_or_empty(const std::string& date) {
 }
 
 double year_of(const Common& c) {
-    return c.date.empty() ? today_decimal_year() : option_value("--date", [&] { return parse_decimal_year(c.date); });
+    return c.date.empty() ? today_decimal_year() : with_option("--date", [&] { return parse_decimal_year(c.date); });
 }
 
 /// What every method produces: the observation line and what is behind it.
@@ -290,15 +260,15 @@ Runner add_observe_sun(CLI::App& parent) {
         r.method = "sun";
         const GeoPosition p{parse_latitude_option(o->lat), 0};
         GeoPosition pos = p;
-        pos.lon_deg = wrap_180(option_value("--lon", [&] { return parse_longitude(o->lon); }));
-        const UtcTime t = option_value("--time", [&] { return parse_utc_time(o->time); });
+        pos.lon_deg = wrap_180(with_option("--lon", [&] { return parse_longitude(o->lon); }));
+        const UtcTime t = with_option("--time", [&] { return parse_utc_time(o->time); });
         const double bearing = parse_course_option(o->compass_bearing, "--compass-bearing");
         const std::string date = fmt::format("{:04d}-{:02d}-{:02d}", t.year, t.month, t.day);
-        const double year = option_value("--time", [&] { return decimal_year_from_date(date); }) +
+        const double year = with_option("--time", [&] { return decimal_year_from_date(date); }) +
                             (t.hour + t.minute / 60.0 + t.second / 3600.0) / 24.0 / 365.25;
         r.variation = resolve_variation(o->c, pos, year, r.warnings);
         const SunBearingObservation s =
-            option_value("--time", [&] { return observe_sun_bearing(t, pos.lat_deg, pos.lon_deg, bearing, r.variation.deg); });
+            with_option("--time", [&] { return observe_sun_bearing(t, pos.lat_deg, pos.lon_deg, bearing, r.variation.deg); });
         if (s.sun.altitude_refracted < -1.0)
             throw InputError(fmt::format("the sun is {:.1f}° below the horizon at that time and place: check that "
                                          "--time is UTC and the position is right",
@@ -381,18 +351,18 @@ Runner add_observe_amplitude(CLI::App& parent) {
         Result r;
         r.method = "amplitude";
         GeoPosition pos{parse_latitude_option(o->lat), 0};
-        pos.lon_deg = wrap_180(option_value("--lon", [&] { return parse_longitude(o->lon); }));
-        const UtcTime t = option_value("--time", [&] { return parse_utc_time(o->time); });
+        pos.lon_deg = wrap_180(with_option("--lon", [&] { return parse_longitude(o->lon); }));
+        const UtcTime t = with_option("--time", [&] { return parse_utc_time(o->time); });
         const double bearing = parse_course_option(o->compass_bearing, "--compass-bearing");
-        const SunPosition s = option_value("--time", [&] { return sun_position(t, pos.lat_deg, pos.lon_deg, 0.0); });
+        const SunPosition s = with_option("--time", [&] { return sun_position(t, pos.lat_deg, pos.lon_deg, 0.0); });
         const bool rising = o->rising ? true : o->setting ? false : s.hour_angle < 0;
-        const SunAmplitude a = option_value("--lat", [&] { return sun_amplitude(s.declination, pos.lat_deg, rising); });
+        const SunAmplitude a = with_option("--lat", [&] { return sun_amplitude(s.declination, pos.lat_deg, rising); });
         if (std::fabs(s.altitude) > 5)
             r.warnings.push_back(fmt::format("at --time the sun's altitude is {:.1f}°, not near the horizon: check "
                                              "--time (UTC) and --rising/--setting",
                                              s.altitude));
         const std::string date = fmt::format("{:04d}-{:02d}-{:02d}", t.year, t.month, t.day);
-        const double year = option_value("--time", [&] { return decimal_year_from_date(date); });
+        const double year = with_option("--time", [&] { return decimal_year_from_date(date); });
         r.variation = resolve_variation(o->c, pos, year, r.warnings);
         // dAz/dh at h = 0: from cos Az = (sin dec − sin φ sin h)/(cos φ cos h), d(cos Az)/dh = −tan φ, so
         // dAz/dh = tan φ / sin Az = tan φ / cos(amplitude).
@@ -493,7 +463,7 @@ Runner add_observe_leading_line(CLI::App& parent) {
             throw InputError("give both --lat and --lon, or neither", o->lat.empty() ? "--lon" : "--lat");
         if (!o->lat.empty()) {
             GeoPosition p{parse_latitude_option(o->lat), 0};
-            p.lon_deg = wrap_180(option_value("--lon", [&] { return parse_longitude(o->lon); }));
+            p.lon_deg = wrap_180(with_option("--lon", [&] { return parse_longitude(o->lon); }));
             own = p;
         }
         BearingErrors e = o->errors;
@@ -567,7 +537,7 @@ Runner add_observe_bearing(CLI::App& parent) {
         const bool is_ais = !o->ais.empty();
         r.method = "bearing";
         GeoPosition own{parse_latitude_option(o->lat), 0};
-        own.lon_deg = wrap_180(option_value("--lon", [&] { return parse_longitude(o->lon); }));
+        own.lon_deg = wrap_180(with_option("--lon", [&] { return parse_longitude(o->lon); }));
         const GeoPosition target = is_ais ? parse_position(o->ais, "--ais") : parse_position(o->object, "--object");
         BearingErrors e = o->errors;
         if (is_ais && !o->object_position_given) e.object_position_m = 20;
@@ -605,8 +575,8 @@ std::optional<GeoPosition> optional_position(const HeadingOptions& o) {
     if (o.lat.empty() != o.lon.empty())
         throw InputError("give both --lat and --lon, or neither", o.lat.empty() ? "--lon" : "--lat");
     if (o.lat.empty()) return std::nullopt;
-    GeoPosition p{option_value("--lat", [&] { return parse_latitude(o.lat); }), 0};
-    p.lon_deg = wrap_180(option_value("--lon", [&] { return parse_longitude(o.lon); }));
+    GeoPosition p{with_option("--lat", [&] { return parse_latitude(o.lat); }), 0};
+    p.lon_deg = wrap_180(with_option("--lon", [&] { return parse_longitude(o.lon); }));
     return p;
 }
 
@@ -667,8 +637,8 @@ Runner add_observe_heading(CLI::App& parent, HeadingKind kind) {
         HeadingObservation h;
         if (kind == HeadingKind::gyro) {
             e.reference_deg = o->m_reference >= 0 ? o->m_reference : 0.3;
-            const double ge = option_value("--gyro-error", [&] { return parse_gyro_error(o->gyro_error); });
-            h = option_value("--gyro-error", [&] { return observe_gyro(ref, ge, kk, r.variation.deg, e); });
+            const double ge = with_option("--gyro-error", [&] { return parse_gyro_error(o->gyro_error); });
+            h = with_option("--gyro-error", [&] { return observe_gyro(ref, ge, kk, r.variation.deg, e); });
             r.details = {{"gyro_heading", ref}, {"gyro_error", ge}};
             r.lines.push_back(fmt::format("gyro {} with gyro error {} (true = gyro + error): true heading {}",
                                           format_course(Course::from_degrees(ref), 1),

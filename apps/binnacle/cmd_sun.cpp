@@ -1,7 +1,5 @@
 // binnacle sun: the sun's true azimuth and altitude (ERFA) at a place and UTC instant, and with a compass
 // bearing of the sun, the compass error and deviation (time-azimuth method).
-#include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <iostream>
 
@@ -22,15 +20,6 @@ struct SunOptions {
     bool json = false;
     std::string output;
 };
-
-template <class F>
-auto sun_option(const char* option, F&& f) -> decltype(f()) {
-    try {
-        return f();
-    } catch (const InputError& e) {
-        throw e.with_context(option, 0, "");
-    }
-}
 }  // namespace
 
 Runner add_sun(CLI::App& app) {
@@ -55,9 +44,9 @@ Runner add_sun(CLI::App& app) {
              "  binnacle sun --lat 50N --lon 5W --time 2026-03-20T09:12:30Z --compass-bearing 121 "
              "--variation 2W\n");
     return [o]() {
-        const double lat = sun_option("--lat", [&] { return parse_latitude(o->lat); });
-        const double lon = wrap_180(sun_option("--lon", [&] { return parse_longitude(o->lon); }));
-        const UtcTime t = sun_option("--time", [&] { return parse_utc_time(o->time); });
+        const double lat = with_option("--lat", [&] { return parse_latitude(o->lat); });
+        const double lon = wrap_180(with_option("--lon", [&] { return parse_longitude(o->lon); }));
+        const UtcTime t = with_option("--time", [&] { return parse_utc_time(o->time); });
         if (!std::isfinite(o->height_m) || o->height_m < -1000 || o->height_m > 100000)
             throw InputError(fmt::format("{} m is outside −1000 m … 100 km", o->height_m), "--height-m");
         const bool have_bearing = !o->compass_bearing.empty();
@@ -65,22 +54,20 @@ Runner add_sun(CLI::App& app) {
             throw InputError(
                 "--variation needs --compass-bearing (the deviation comes from a bearing of the sun)",
                 "--variation");
-        const SunPosition s = sun_option("--time", [&] { return sun_position(t, lat, lon, o->height_m); });
+        const SunPosition s = with_option("--time", [&] { return sun_position(t, lat, lon, o->height_m); });
         double bearing = 0, variation = 0;
         if (have_bearing) {
             bearing =
-                sun_option("--compass-bearing", [&] { return Course::parse(o->compass_bearing).degrees(); });
-            std::string v = o->variation;
-            std::transform(v.begin(), v.end(), v.begin(), [](unsigned char ch) { return std::tolower(ch); });
-            if (v == "wmm" || v == "wmm2025") {
+                with_option("--compass-bearing", [&] { return Course::parse(o->compass_bearing).degrees(); });
+            if (names_wmm(o->variation)) {
                 const GeomagneticModel model("wmm2025", GeomagneticModel::default_data_dir());
                 const std::string date = fmt::format("{:04d}-{:02d}-{:02d}", t.year, t.month, t.day);
-                variation = sun_option("--variation", [&] {
+                variation = with_option("--variation", [&] {
                     return model.field(lat, lon, o->height_m, decimal_year_from_date(date)).declination;
                 });
             } else if (!o->variation.empty()) {
                 variation =
-                    sun_option("--variation", [&] { return Correction::parse(o->variation).degrees(); });
+                    with_option("--variation", [&] { return Correction::parse(o->variation).degrees(); });
             }
         }
         const double compass_error = wrap_180(s.azimuth - bearing);
