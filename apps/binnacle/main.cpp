@@ -2,6 +2,9 @@
 // input, line, field and reason).
 #include <exception>
 #include <iostream>
+#include <functional>
+#include <utility>
+#include <vector>
 
 #include "binnacle/error.hpp"
 #include "binnacle/version.hpp"
@@ -22,11 +25,17 @@ int main(int argc, char** argv) {
              "  binnacle vessel add --name Example --imo 9074729      # the compass record: vessel, compass,\n"
              "  binnacle status --vessel 9074729                      #   swing record, actualize, status\n"
              "Run 'binnacle COMMAND --help' for each command. Exit status: 0 ok, 1 failure, 2 bad input.");
-    Runner sim = add_simulate(app), ana = add_analyze(app), tab = add_table(app), con = add_convert(app),
-           act = add_actualize(app), acc = add_accuracy(app), stu = add_study(app), ves = add_vessel(app),
-           cmp = add_compass_cmd(app), swi = add_swing(app), his = add_history(app), exp = add_export(app),
-           imp = add_import(app), sta = add_status(app), fld = add_field(app),
-           sun = add_sun(app), obs = add_observe(app), lat = add_latitude(app);
+    // Each command adds itself to the app; the one the user named runs. Add a command with one line here.
+    const std::vector<std::pair<CLI::App*, Runner>> commands = [&app] {
+        std::vector<std::pair<CLI::App*, Runner>> list;
+        for (auto add : {add_simulate, add_analyze, add_table, add_convert, add_actualize, add_accuracy, add_study,
+                         add_vessel, add_compass_cmd, add_swing, add_history, add_export, add_import, add_status,
+                         add_field, add_sun, add_observe, add_latitude}) {
+            Runner run = add(app);
+            list.emplace_back(app.get_subcommands(std::function<bool(CLI::App*)>{}).back(), std::move(run));
+        }
+        return list;
+    }();
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -41,27 +50,8 @@ int main(int argc, char** argv) {
         return exit_bad_input;
     }
     try {
-        for (auto* sub : app.get_subcommands()) {
-            const std::string& name = sub->get_name();
-            if (name == "simulate") return sim();
-            if (name == "analyze") return ana();
-            if (name == "table") return tab();
-            if (name == "convert") return con();
-            if (name == "actualize") return act();
-            if (name == "accuracy") return acc();
-            if (name == "study") return stu();
-            if (name == "vessel") return ves();
-            if (name == "compass") return cmp();
-            if (name == "swing") return swi();
-            if (name == "history") return his();
-            if (name == "export") return exp();
-            if (name == "import") return imp();
-            if (name == "status") return sta();
-            if (name == "field") return fld();
-            if (name == "observe") return obs();
-            if (name == "latitude") return lat();
-            if (name == "sun") return sun();
-        }
+        for (const auto& [sub, run] : commands)
+            if (sub->parsed()) return run();
         return exit_failure;
     } catch (const binnacle::InputError& e) {
         std::cerr << "binnacle: " << e.what() << '\n';
