@@ -60,6 +60,10 @@ add_library(binnacle
   src/swing_csv.cpp
   src/heel.cpp
   src/correctors.cpp
+  src/nmea.cpp
+  src/correction.cpp
+  src/adjustment.cpp
+  src/simulated_adjuster.cpp
 )
 target_include_directories(binnacle PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -82,7 +86,10 @@ add_executable(binnacle_cli
   apps/binnacle/cmd_sun.cpp
   apps/binnacle/cmd_observe.cpp
   apps/binnacle/cmd_latitude.cpp
+  apps/binnacle/cmd_correct.cpp apps/binnacle/corrector_input.cpp
   apps/binnacle/cmd_simulate.cpp
+  apps/binnacle/cmd_adjust.cpp
+  apps/binnacle/ship_input.cpp
   apps/binnacle/cmd_analyze.cpp
   apps/binnacle/cmd_table.cpp
   apps/binnacle/cmd_convert.cpp
