@@ -43,10 +43,21 @@ double pair_sign(CardinalPoint p) noexcept {
     }
 }
 
+int line_sign(SphereLine line) noexcept {
+    return line == SphereLine::athwartship ? -1 : line == SphereLine::fore_and_aft ? +1 : 0;
+}
+
+SphereLine line_of(int sign) noexcept {
+    return sign < 0 ? SphereLine::athwartship : sign > 0 ? SphereLine::fore_and_aft : SphereLine::automatic;
+}
+
 /// The ship's state in the session's model: y = λ·(A, B, C, D, E) and λ (adjustment.hpp).
 struct State {
     std::array<double, 5> y{};
     double lambda = 1;
+    /// The spheres' line: −1 athwartship, +1 fore-and-aft, 0 not known yet (the first sphere move decides:
+    /// a move that lowers λD is athwartship, one that raises it fore-and-aft).
+    int sphere_line = 0;
     Coefficients coefficients() const noexcept {
         return {y[0] / lambda, y[1] / lambda, y[2] / lambda, y[3] / lambda, y[4] / lambda};
     }
@@ -56,10 +67,17 @@ struct State {
         switch (c) {
             case AdjustCorrector::b_magnets: s.y[1] += t; break;
             case AdjustCorrector::c_magnets: s.y[2] += t; break;
-            case AdjustCorrector::spheres:
+            case AdjustCorrector::spheres: {
+                // Soft-iron spheres always add to a + e: on the athwartship line Δa = −κ(ρ/d)³, Δe = +2κ(ρ/d)³
+                // per sphere, on the fore-and-aft line the reverse, so Δ(λD) = ∓(3/2)·κ(ρ/d)³ and
+                // Δλ = +(1/2)·κ(ρ/d)³ per sphere (docs/correctors.md §3): Δλ = −t/3 athwartship, +t/3
+                // fore-and-aft (moving spheres out is a negative κ(ρ/d)³ on the same line).
+                const int line = s.sphere_line != 0 ? s.sphere_line : (t <= 0 ? -1 : +1);
                 s.y[3] += t;
-                s.lambda -= t / 3.0;
+                s.lambda += line * t / 3.0;
+                s.sphere_line = line;
                 break;
+            }
             default: break;
         }
         return s;
@@ -79,7 +97,7 @@ double deviation_on(const State& s, double theta) noexcept {
 
 /// The move t that leaves δ(θ) = target: Newton's method on the smooth closed form, from the first-order
 /// guess. The pair's corrector always has a slope ≈ ±1/λ on its own headings.
-double solve_move(const State& s, AdjustCorrector c, double theta, double target) {
+double solve_move_on_line(const State& s, AdjustCorrector c, double theta, double target) {
     double t = 0;
     for (int it = 0; it < 40; ++it) {
         const double g = wrap_pi(deviation_on(s.moved(c, t), theta) - target);
@@ -93,6 +111,20 @@ double solve_move(const State& s, AdjustCorrector c, double theta, double target
         if (std::fabs(step) < 1e-15) break;
     }
     return t;
+}
+
+/// As solve_move_on_line; for the first sphere move (line not known) the line is the one the move's sign
+/// calls for: athwartship when the spheres must lower λD, fore-and-aft when they must raise it.
+double solve_move(const State& s, AdjustCorrector c, double theta, double target) {
+    if (c != AdjustCorrector::spheres || s.sphere_line != 0) return solve_move_on_line(s, c, theta, target);
+    State athwart = s;
+    athwart.sphere_line = -1;
+    const double t = solve_move_on_line(athwart, c, theta, target);
+    if (t <= 0) return t;
+    State fore_aft = s;
+    fore_aft.sphere_line = +1;
+    const double t2 = solve_move_on_line(fore_aft, c, theta, target);
+    return t2 > 0 ? t2 : t;
 }
 
 std::string upper(std::string_view s) {
@@ -184,6 +216,15 @@ std::string to_string(Removal r) {
         case Removal::check: return "check";
     }
     return "check";
+}
+
+std::string to_string(SphereLine line) {
+    switch (line) {
+        case SphereLine::automatic: return "automatic";
+        case SphereLine::athwartship: return "athwartship";
+        case SphereLine::fore_and_aft: return "fore-and-aft";
+    }
+    return "automatic";
 }
 
 AdjustReading parse_adjust_line(std::string_view text, const std::string& source, long line) {
@@ -291,6 +332,7 @@ AdjustEstimate AirySession::fit() const {
     auto replay = [&](const Eigen::VectorXd& p, Eigen::VectorXd* predicted) {
         State s;
         s.lambda = lambda0;
+        s.sphere_line = line_sign(options_.spheres);
         for (int i = 0; i < 5; ++i) s.y[static_cast<std::size_t>(i)] = lambda0 * p(i);
         int k = 5;
         for (std::size_t j = 0; j < moves_.size(); ++j) {
@@ -357,6 +399,7 @@ AdjustEstimate AirySession::fit() const {
         return v;
     };
     const Eigen::VectorXd cf = final_coefficients(p);
+    est.spheres = line_of(replay(p, nullptr).sphere_line);
     const Eigen::MatrixXd G = jacobian(p, final_coefficients, 6);
     const Eigen::MatrixXd cov_c = G * cov * G.transpose();
     const Coefficients c{cf(0), cf(1), cf(2), cf(3), cf(4)};
@@ -376,6 +419,7 @@ AdjustEstimate AirySession::fit() const {
 
     State now;
     now.lambda = est.lambda;
+    now.sphere_line = line_sign(est.spheres);
     for (int i = 0; i < 5; ++i) now.y[static_cast<std::size_t>(i)] = cf(i) * est.lambda;
     const Eigen::Matrix<double, 5, 5> cc = cov_c.topLeftCorner(5, 5);
     auto se_of = [&](auto&& f) {
@@ -493,6 +537,7 @@ AdjustInstruction AirySession::add(const AdjustReading& reading) {
         const AdjustEstimate e = probe.fit();
         State s;
         s.lambda = e.lambda;
+        s.sphere_line = line_sign(e.spheres);
         const auto cd = as_array(e.coefficients);
         for (std::size_t i = 0; i < 5; ++i) s.y[i] = deg_to_rad(cd[i]) * e.lambda;
         const std::size_t k = pair == AdjustCorrector::b_magnets ? 1 : pair == AdjustCorrector::c_magnets ? 2 : 3;
@@ -533,11 +578,12 @@ AdjustInstruction AirySession::add(const AdjustReading& reading) {
                                     "red ends are aft: take magnets out or lower the tray"
                                   : "fore-and-aft magnets red ends aft: add magnets or raise the tray; if their red "
                                     "ends are forward: take magnets out or lower the tray";
+        } else if (ins.after.spheres == SphereLine::fore_and_aft) {
+            ins.direction = d > 0 ? "spheres on the fore-and-aft line: move them in (or fit larger ones)"
+                                  : "spheres on the fore-and-aft line: move them out (or fit smaller ones)";
         } else {
-            ins.direction = d < 0 ? "spheres on the athwartship line: move them in (or fit larger ones); spheres on "
-                                    "the fore-and-aft line: move them out"
-                                  : "spheres on the athwartship line: move them out (or fit smaller ones, or none); "
-                                    "no spheres left to move: fit them on the fore-and-aft line";
+            ins.direction = d < 0 ? "spheres on the athwartship line: move them in (or fit larger ones)"
+                                  : "spheres on the athwartship line: move them out (or fit smaller ones, or none)";
         }
         if (reading.after_deviation_deg && std::fabs(*reading.after_deviation_deg - ins.target_deviation_deg) >
                                                3 * options_.sigma_deg)
@@ -629,6 +675,10 @@ AdjustReport AirySession::report() const {
     if (!rep.heeling_done)
         rep.advice.push_back("the heeling magnet was not set in this session: set it with the vertical force "
                              "instrument (a vfi line) or on N/S while rolling");
+    // The end of the adjustment (issue 6, item 6): what the single-course method will keep.
+    rep.advice.push_back("to end the adjustment, swing on eight headings with the deflector's H_k/H on each and keep "
+                         "it in the record (binnacle swing record SWING.csv --vessel … --compass …): its λ, A, D, E "
+                         "and M, N, U, V are what a single-course actualization restores B and C from");
     return rep;
 }
 

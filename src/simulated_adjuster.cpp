@@ -47,6 +47,13 @@ SimulatedAdjuster::SimulatedAdjuster(PoissonShip3D bare_ship, EarthField field, 
         throw bad("sphere_min_distance", "the spheres' closest distance must exceed their radius");
 }
 
+void SimulatedAdjuster::set_errors(double reading_sd_deg, double setting_sd_deg) {
+    for (double v : {reading_sd_deg, setting_sd_deg})
+        if (!(std::isfinite(v) && v >= 0)) throw InputError("noise levels must be finite and ≥ 0", "", 0, "noise");
+    opt_.reading_sd_deg = reading_sd_deg;
+    opt_.setting_sd_deg = setting_sd_deg;
+}
+
 PoissonShip3D SimulatedAdjuster::ship() const {
     PoissonShip3D s = bare_;
     s.horizontal.P += dP_;

@@ -36,6 +36,7 @@ struct AdjustCliOptions {
     double limit = 3.0;
     double tolerance = 1.0;
     bool south = false;
+    std::string spheres;
     bool finish = false;
     bool json = false;
     std::string input;  // stdin by default
@@ -45,7 +46,8 @@ struct AdjustCliOptions {
     double reading_sd = 0.3, setting_sd = 0.1, vfi_sd = 0.005;
     bool vfi = false;
     CLI::Option *lambda_opt = nullptr, *sigma_opt = nullptr, *prior_opt = nullptr, *plan_opt = nullptr,
-                *limit_opt = nullptr, *south_opt = nullptr, *tolerance_opt = nullptr;
+                *limit_opt = nullptr, *south_opt = nullptr, *tolerance_opt = nullptr,
+                *spheres_opt = nullptr;
 };
 
 std::vector<CardinalPoint> parse_plan(const std::string& text) {
@@ -85,6 +87,7 @@ std::string session_header(const AdjustOptions& o, const std::vector<CardinalPoi
     h += fmt::format("# option limit {}\n", o.limit_deg);
     h += fmt::format("# option tolerance {}\n", o.tolerance_deg);
     h += fmt::format("# option hemisphere {}\n", o.z_sign > 0 ? "north" : "south");
+    if (o.spheres != SphereLine::automatic) h += fmt::format("# option spheres {}\n", to_string(o.spheres));
     return h;
 }
 
@@ -115,6 +118,8 @@ AdjustOptions options_from_cli(const AdjustCliOptions& o) {
     a.limit_deg = o.limit;
     a.tolerance_deg = o.tolerance;
     a.z_sign = o.south ? -1 : +1;
+    if (o.spheres == "athwartship") a.spheres = SphereLine::athwartship;
+    else if (o.spheres == "fore-and-aft") a.spheres = SphereLine::fore_and_aft;
     return a;
 }
 
@@ -159,6 +164,8 @@ LoadedSession load_session(const AdjustCliOptions& o) {
             else if (key == "limit") file.limit_deg = header_number(value, o.session, n, key);
             else if (key == "tolerance") file.tolerance_deg = header_number(value, o.session, n, key);
             else if (key == "hemisphere" && (value == "north" || value == "south")) file.z_sign = value == "north" ? 1 : -1;
+            else if (key == "spheres" && (value == "athwartship" || value == "fore-and-aft"))
+                file.spheres = value == "athwartship" ? SphereLine::athwartship : SphereLine::fore_and_aft;
             else throw InputError(fmt::format("unknown session option \"{}\"", key.substr(0, 24)), o.session, n, "option");
             continue;
         }
@@ -179,6 +186,7 @@ LoadedSession load_session(const AdjustCliOptions& o) {
     clash(o.limit_opt, cli.limit_deg != file.limit_deg, fmt::format("{}", file.limit_deg));
     clash(o.tolerance_opt, cli.tolerance_deg != file.tolerance_deg, fmt::format("{}", file.tolerance_deg));
     clash(o.south_opt, cli.z_sign != file.z_sign, file.z_sign > 0 ? "north" : "south");
+    clash(o.spheres_opt, cli.spheres != file.spheres, to_string(file.spheres));
     if (o.plan_opt->count() && parse_plan(o.plan) != file_plan)
         throw InputError(fmt::format("the session was started with --plan {}: start a new session file to change it",
                                      plan_text(file_plan)),
@@ -492,6 +500,10 @@ Runner add_adjust(CLI::App& app) {
                            ->check(finite_range(0.1, 30))
                            ->capture_default_str();
     o->south_opt = cmd->add_flag("--south", o->south, "south of the magnetic equator (the heeling magnet's direction)");
+    o->spheres_opt = cmd->add_option("--spheres", o->spheres,
+                                     "the line the quadrantal spheres are on: athwartship (for a positive D) or "
+                                     "fore-and-aft (a negative D); default: the first sphere move decides")
+                         ->check(CLI::IsMember({"athwartship", "fore-and-aft"}));
     cmd->add_flag("--finish", o->finish, "print the end-of-adjustment report (after any --step)");
     cmd->add_flag("--json", o->json, "one JSON object per line: each step's instruction, then the report");
     cmd->add_option("--simulate", o->simulate,

@@ -21,9 +21,10 @@
 //
 // The model of a corrector move, exact in the coefficients (docs/adjustment.md §3): with
 // y = (λA, λB, λC, λD, λE) and λ, a magnet move adds to λB (B magnets) or λC (C magnets) — exact, since
-// λB = (P + cZ)/H; a sphere move adds s to λD and −s/3 to λ (Δa = −2u, Δe = +4u give
-// Δ(a − e)/2 = −3u, Δλ = +u: correctors.hpp), so the spheres rescale every other coefficient by
-// λ/λ' as they do on the ship. The compass then shows the exact deviation of y/λ.
+// λB = (P + cZ)/H; a sphere move adds s to λD and ∓s/3 to λ — spheres athwartship Δa = −2u, Δe = +4u
+// give Δ(a − e)/2 = −3u, Δλ = +u (so Δλ = −s/3); fore-and-aft Δa = +4u, Δe = −2u give +3u and +u
+// (Δλ = +s/3): correctors.hpp — so the spheres rescale every other coefficient by λ/λ' as they do on
+// the ship. The compass then shows the exact deviation of y/λ.
 #pragma once
 
 #include <array>
@@ -84,6 +85,15 @@ struct AdjustReading {
 AdjustReading parse_adjust_line(std::string_view text, const std::string& source = "input", long line = 0);
 
 /// The session's settings.
+/// The line the quadrantal spheres sit on. Spheres athwartship lower D, spheres fore-and-aft raise it; both
+/// raise λ (docs/adjustment.md §4), so the session must know which to rescale the other coefficients.
+enum class SphereLine {
+    automatic,     ///< not said: the first sphere move decides (lowering D: athwartship; raising it: fore-and-aft)
+    athwartship,   ///< the usual line, for a positive D
+    fore_and_aft,  ///< for a negative D
+};
+std::string to_string(SphereLine line);
+
 struct AdjustOptions {
     double sigma_deg = 0.3;  ///< standard error of one reading of δ (heading and compass together), degrees
     /// λ of the ship before the adjustment (the last adjustment's, or from H_k): sets the spheres' rescaling
@@ -97,6 +107,8 @@ struct AdjustOptions {
     /// The sign of the Earth's vertical field (+1 north of the magnetic equator, −1 south): the direction of
     /// the heeling magnet's move.
     int z_sign = +1;
+    /// Where the spheres are (or will be fitted).
+    SphereLine spheres = SphereLine::automatic;
 };
 
 /// The session's estimate of the ship as it is now, degrees.
@@ -106,6 +118,8 @@ struct AdjustEstimate {
     /// Whether the readings (not the prior) fix each coefficient: its standard error below half its prior's.
     std::array<bool, 5> determined{};
     double lambda = 1;               ///< λ now (the spheres' moves applied to the assumed λ)
+    /// The spheres' line as the session models it (automatic: no sphere move yet and none said).
+    SphereLine spheres = SphereLine::automatic;
     /// The predicted deviation and its standard error on the eight headings (magnetic), degrees.
     std::array<double, 8> on_point_deg{}, on_point_se_deg{};
     double largest_deg = 0;                   ///< the largest |δ| of the exact curve, signed

@@ -47,6 +47,10 @@ public:
     /// moves nothing. Throws DomainError when the corrector cannot reach it (spheres at their stops).
     void carry_out(const AdjustInstruction& instruction);
 
+    /// A change of hand or of conditions (a first round hurried while the ship yawed, a second done with
+    /// care): the reading and setting errors from now on, degrees, ≥ 0. Throws InputError otherwise.
+    void set_errors(double reading_sd_deg, double setting_sd_deg);
+
     /// The ship with the correctors as they are now.
     PoissonShip3D ship() const;
     const EarthField& field() const noexcept { return field_; }

@@ -60,6 +60,12 @@ TEST(AdjustLine, RandomBytesNeverCrash) {
         std::string s;
         const int n = len(rng);
         for (int k = 0; k < n; ++k) s += (i % 2) ? static_cast<char>(byte(rng)) : alphabet[pick(rng)];
+        if (i % 100 == 0) {
+            // Now and then a good line with random numbers, so that the test also sees lines parse.
+            s = std::string(1, "NESW"[i / 100 % 4]);
+            s.append(" ").append(std::to_string(byte(rng) + 0.5));
+            if (i % 200 == 0) s.append(" after ").append(std::to_string(byte(rng)));
+        }
         try {
             const AdjustReading r = parse_adjust_line(s);
             ++parsed;

@@ -90,13 +90,15 @@ TEST(SimulatedAdjustment, AnIdealAdjusterLeavesOnlyAAndE) {
         EXPECT_NEAR(after.A, before.A, 0.1) << i;
         EXPECT_NEAR(after.E, before.E, 0.1) << i;
         EXPECT_LT(std::fabs(r.true_J_after), 0.05) << i;  // from ≈ 1°/° to < 0.05°/°
-        // The session knows what it did: its estimate is the truth (the readings were exact).
+        // The session knows what it did: its estimate is the truth (the readings were exact) to the
+        // session's model of the spheres (Δλ = ∓Δ(λD)/3, without the pair's mutual induction): a few
+        // hundredths of a degree.
         const CoefficientsDeg est = r.report.estimate.coefficients;
-        EXPECT_NEAR(est.B, after.B, 0.02) << i;
-        EXPECT_NEAR(est.C, after.C, 0.02) << i;
-        EXPECT_NEAR(est.D, after.D, 0.02) << i;
-        EXPECT_NEAR(est.A, after.A, 0.02) << i;
-        EXPECT_NEAR(est.E, after.E, 0.02) << i;
+        EXPECT_NEAR(est.B, after.B, 0.05) << i;
+        EXPECT_NEAR(est.C, after.C, 0.05) << i;
+        EXPECT_NEAR(est.D, after.D, 0.05) << i;
+        EXPECT_NEAR(est.A, after.A, 0.05) << i;
+        EXPECT_NEAR(est.E, after.E, 0.05) << i;
         EXPECT_FALSE(r.report.check_swing_needed) << r.report.reasons.front();
     }
 }
@@ -125,37 +127,53 @@ TEST(SimulatedAdjustment, WithNoiseTheResidualsAreWithinTheRegistersLimit) {
         EXPECT_LT(left, 3.0) << i;
         EXPECT_LT(left - ideal_left, 1.2) << i;
         EXPECT_GT(largest_abs(r.true_before), 14.0) << i;
-        EXPECT_LT(std::fabs(r.true_J_after), 0.15) << i;
+        // The heeling magnet's target λ'(1 − D') carries λ's error: ΔJ ≈ (Δλ/λ)·Z/H (heel.hpp), here up to
+        // 3 %·Z/H, plus the instrument's and D's errors.
+        const double lambda_error = std::fabs(o.lambda.value() / c.ship.horizontal.lambda() - 1);
+        EXPECT_LT(std::fabs(r.true_J_after), lambda_error * c.field.Z / c.field.H + 0.07) << i;
     }
     RecordProperty("worst_residual_deg", std::to_string(worst));
     RecordProperty("worst_excess_over_ideal_deg", std::to_string(worst_excess));
 }
 
-TEST(SimulatedAdjustment, ASecondRoundFromTheEstimateComesCloserToTheIdeal) {
-    // After the first round, a second N E S W NE works from the estimate: the residual B, C, D shrink.
+TEST(SimulatedAdjustment, ASecondRoundFromTheEstimateRepairsAHurriedFirst) {
+    // A first round hurried while the ship yawed (the card brought to the reading within ±1°), then a
+    // careful second N E S W NE from the session's estimate: the residual B, C, D shrink. (At the same
+    // care a second round cannot do better than the first: each move adds its setting error again.)
     std::mt19937_64 rng(4);
-    SimulatedAdjusterOptions noisy;
-    noisy.reading_sd_deg = 0.3;
-    noisy.setting_sd_deg = 0.15;
+    SimulatedAdjusterOptions rough;
+    rough.reading_sd_deg = 0.3;
+    rough.setting_sd_deg = 1.0;
     double sum1 = 0, sum2 = 0;
     const int n = 30;
+    auto bcd = [](const Coefficients& k) { return rad_to_deg(std::hypot(k.B, k.C, k.D)); };
     for (int i = 0; i < n; ++i) {
         const Case c = large_ship(rng);
         AdjustOptions o;
         o.lambda = c.ship.horizontal.lambda();
         o.sigma_deg = 0.35;
-        noisy.seed = static_cast<std::uint64_t>(500 + i);
+        o.prior_sd = {2, 20, 20, 8, 2};
+        rough.seed = static_cast<std::uint64_t>(500 + i);
         std::vector<CardinalPoint> two = airy;
         for (CardinalPoint p : {CardinalPoint::N, CardinalPoint::E, CardinalPoint::S, CardinalPoint::W, CardinalPoint::NE})
             two.push_back(p);
-        const SimulatedAdjustment one = simulate_adjustment(c.ship, c.field, o, airy, noisy, false);
-        const SimulatedAdjustment both = simulate_adjustment(c.ship, c.field, o, two, noisy, false);
-        auto bcd = [](const Coefficients& k) { return std::hypot(k.B, k.C, k.D); };
-        sum1 += rad_to_deg(bcd(one.true_after));
-        sum2 += rad_to_deg(bcd(both.true_after));
-        EXPECT_EQ(both.steps[7].removal, Removal::estimate);
+        SimulatedAdjuster adjuster(c.ship, c.field, rough);
+        AirySession session(o, two);
+        std::vector<AdjustInstruction> steps;
+        for (std::size_t k = 0; k < two.size(); ++k) {
+            if (k == airy.size()) {
+                sum1 += bcd(adjuster.coefficients());
+                adjuster.set_errors(0.3, 0.15);
+            }
+            const AdjustInstruction ins = session.add(adjuster.read(two[k]));
+            adjuster.carry_out(ins);
+            steps.push_back(ins);
+        }
+        sum2 += bcd(adjuster.coefficients());
+        EXPECT_EQ(steps[7].removal, Removal::estimate);
     }
-    EXPECT_LT(sum2, 0.8 * sum1) << "mean |B,C,D| after one round " << sum1 / n << "°, after two " << sum2 / n << "°";
+    EXPECT_LT(sum2, 0.7 * sum1) << "mean |B,C,D| after the hurried round " << sum1 / n << "°, after the second "
+                                << sum2 / n << "°";
 }
 
 TEST(SimulatedAdjustment, TheStatedStandardErrorsHold) {
