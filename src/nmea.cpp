@@ -1,7 +1,8 @@
 // The NMEA 0183 parser (binnacle/nmea.hpp): framing, checksum, address, then one parser per sentence.
 //
 // Everything works on the caller's bytes through pointers bounded by the view: no copy of the line, no
-// allocation, no locale. Numbers are read by hand (digits, one optional '.', an optional sign where the
+// allocation, no locale. The frame (checksum, printable bytes, commas, the '*') is checked eight bytes at
+// a time (scan_body, its bit arithmetic documented there). Numbers are read by hand (digits, one optional '.', an optional sign where the
 // field may be negative; nothing else, so "1e5", "nan", "inf", "0x10", "1.2.3" and " 1" are refused) into
 // an integer mantissa and a count of decimals, and converted with one correctly rounded division by an
 // exact power of ten when both fit (Clinger's fast path: mantissa ≤ 2^53, ≤ 22 decimals); longer numbers
@@ -9,7 +10,9 @@
 // in integer arithmetic before the one division by 60.
 #include "binnacle/nmea.hpp"
 
+#include <bit>
 #include <charconv>
+#include <cstring>
 #include <cmath>
 #include <system_error>
 
@@ -50,6 +53,105 @@ constexpr int hex_value(unsigned char c) noexcept {
 }
 
 // ---------------------------------------------------------------------------------------------------
+// The body scan, eight bytes at a time
+//
+// SWAR ("SIMD within a register"): a 64-bit word holds 8 bytes b0…b7 of the line, b0 in the low byte
+// (little-endian load). With H = 0x80 in every byte and L = 0x7F in every byte, and no carry ever crossing
+// from one byte into the next (each sum below stays ≤ 0xFE):
+//   zero(w)   = ~(((w & L) + L) | w | L)           0x80 exactly in the bytes of w that are 0x00
+//   match(w,c) = zero(w ^ c·0x0101…01)             0x80 exactly in the bytes equal to c
+//   bad(w)    = (w | ~((w & L) + 0x60…60) | ((w & L) + 0x01…01)) & H
+//                                                   0x80 exactly in the bytes outside 0x20–0x7E: bit 7
+//                                                   set, or (b & 0x7F) + 0x60 < 0x80 (b < 0x20), or
+//                                                   (b & 0x7F) + 0x01 ≥ 0x80 (b = 0x7F)
+// The checksum is the XOR of the bytes: XOR the words, then fold the 8 bytes of the result into one. A
+// count of 0x80 marks is ((m >> 7) · 0x0101…01) >> 56. The first '*' is the lowest match; the bytes of
+// that word before it are kept with a mask. The last partial word is the 8 bytes ending at the end of
+// the line, shifted down past the bytes already seen (so nothing outside the line is read); lines under
+// 8 bytes, and big-endian machines, take the byte loop.
+
+constexpr std::uint64_t kOnes = 0x0101010101010101ULL;
+constexpr std::uint64_t kHigh = 0x8080808080808080ULL;
+constexpr std::uint64_t kLow = 0x7F7F7F7F7F7F7F7FULL;
+
+inline std::uint64_t load8(const char* p) noexcept {
+    std::uint64_t w;
+    std::memcpy(&w, p, sizeof w);
+    return w;
+}
+constexpr std::uint64_t zero_bytes(std::uint64_t w) noexcept { return ~(((w & kLow) + kLow) | w | kLow); }
+constexpr std::uint64_t matching_bytes(std::uint64_t w, char c) noexcept {
+    return zero_bytes(w ^ (kOnes * static_cast<unsigned char>(c)));
+}
+constexpr std::uint64_t non_printable_bytes(std::uint64_t w) noexcept {
+    const std::uint64_t low = w & kLow;
+    return (w | ~(low + kOnes * 0x60U) | (low + kOnes)) & kHigh;
+}
+constexpr std::size_t count_marks(std::uint64_t marks) noexcept {
+    return static_cast<std::size_t>(((marks >> 7) * kOnes) >> 56);
+}
+/// The mask of the low `k` bytes, 0 ≤ k ≤ 8.
+constexpr std::uint64_t low_bytes(unsigned k) noexcept { return k >= 8 ? ~0ULL : (1ULL << (8 * k)) - 1; }
+
+struct BodyScan {
+    std::size_t star;    // index of the first '*', or n
+    std::size_t commas;  // commas in s[1, star)
+    unsigned sum;        // XOR of s[1, star)
+    bool non_printable;  // a byte of s[1, star) outside 0x20–0x7E
+};
+
+/// Scans s[1, n) up to the first '*'.
+BodyScan scan_body(const char* s, std::size_t n) noexcept {
+    std::uint64_t x = 0, bad = 0;
+    std::size_t commas = 0, i = 1;
+    // Takes the bytes of `w` selected by `keep` (whole bytes, low first); returns true at a '*'.
+    const auto take = [&](std::uint64_t w, std::uint64_t keep) noexcept {
+        const std::uint64_t stars = matching_bytes(w, '*') & keep & kHigh;
+        std::size_t used = count_marks(keep & kHigh);
+        if (stars != 0) {
+            used = static_cast<std::size_t>(std::countr_zero(stars)) / 8;
+            keep &= low_bytes(static_cast<unsigned>(used));
+        }
+        w &= keep;
+        x ^= w;
+        commas += count_marks(matching_bytes(w, ',') & keep & kHigh);
+        bad |= non_printable_bytes(w) & keep;
+        i += used;
+        return stars != 0;
+    };
+    bool star_found = false;
+    if constexpr (std::endian::native == std::endian::little) {
+        // Whole words without a '*' (zero_bytes marks only bit 7 of each byte, so no mask is needed).
+        for (; i + 8 <= n; i += 8) {
+            const std::uint64_t w = load8(s + i);
+            if (matching_bytes(w, '*') != 0) break;
+            x ^= w;
+            commas += count_marks(matching_bytes(w, ','));
+            bad |= non_printable_bytes(w);
+        }
+        if (i + 8 <= n) star_found = take(load8(s + i), ~0ULL);  // the word with the '*'
+
+        if (!star_found && i < n && n >= 8) {
+            const auto rest = static_cast<unsigned>(n - i);  // 1…7 bytes, the last of the line
+            star_found = take(load8(s + n - 8) >> (8 * (8 - rest)), low_bytes(rest));
+        }
+    }
+    unsigned sum = 0;
+    bool byte_bad = false;
+    for (; !star_found && i < n; ++i) {
+        const auto c = static_cast<unsigned char>(s[i]);
+        if (c == '*') break;
+        sum ^= c;
+        byte_bad |= c - 0x20U > 0x5EU;
+        commas += c == ',';
+    }
+    x ^= x >> 32;
+    x ^= x >> 16;
+    x ^= x >> 8;
+    return {i, commas, sum ^ static_cast<unsigned>(x & 0xFF), byte_bad || bad != 0};
+}
+
+// ---------------------------------------------------------------------------------------------------
 // Fields
 
 /// The data fields of a sentence (after the address, before '*'), read left to right. `count` is known
@@ -68,9 +170,6 @@ public:
         if (p_ < end_) ++p_;  // the comma
         return f;
     }
-    void skip(std::size_t n) noexcept {
-        while (n-- > 0) next();
-    }
 
 private:
     const char* p_;
@@ -85,7 +184,24 @@ enum class Fixed : std::uint8_t { ok, long_number, bad };
 
 /// Reads `digits[.digits]` (at least one digit, at most one '.') into mantissa and number of decimals.
 /// long_number: valid, but more than 19 digits (the mantissa is then incomplete).
-Fixed read_fixed(const char* p, const char* end, std::uint64_t& mantissa, unsigned& decimals) noexcept {
+[[gnu::always_inline]] inline Fixed read_fixed(const char* p, const char* end, std::uint64_t& mantissa,
+                                               unsigned& decimals) noexcept {
+    if (end - p <= 19) {  // at most 19 digits: the mantissa cannot overflow, no count needed
+        std::uint64_t m = 0;
+        const char* q = p;
+        for (; q < end && is_digit(*q); ++q) m = m * 10 + digit(*q);
+        const bool integer_digits = q != p;
+        unsigned ndec = 0;
+        if (q < end && *q == '.') {
+            const char* const first = ++q;
+            for (; q < end && is_digit(*q); ++q) m = m * 10 + digit(*q);
+            ndec = static_cast<unsigned>(q - first);
+        }
+        if (q != end || (!integer_digits && ndec == 0)) return Fixed::bad;
+        mantissa = m;
+        decimals = ndec;
+        return Fixed::ok;
+    }
     std::uint64_t m = 0;
     unsigned ndigits = 0, ndec = 0;
     bool dot = false;
@@ -227,7 +343,9 @@ bool read_coordinate(std::string_view value, std::string_view letter, char posit
 // ---------------------------------------------------------------------------------------------------
 // Time and date
 
-/// `hhmmss` or `hhmmss.s…` (UTC): hour ≤ 23, minute ≤ 59, second < 61.
+/// `hhmmss` or `hhmmss.s…` (UTC): hour ≤ 23, minute ≤ 59, second < 61. The fraction keeps at most 9
+/// decimals (1 ns) and drops the rest (truncation, not rounding): with more, 0.999… rounds to 1.0 in a
+/// double and 60.999… (a leap second) would read 61, 59.999… would read 60. 10^9 − 1 over 10^9 is below 1.
 bool read_time(std::string_view f, std::optional<UtcTime>& out) noexcept {
     if (f.empty()) return true;
     if (f.size() < 6) return false;
@@ -244,7 +362,7 @@ bool read_time(std::string_view f, std::optional<UtcTime>& out) noexcept {
         unsigned n = 0;
         for (std::size_t i = 7; i < f.size(); ++i) {
             if (!is_digit(f[i])) return false;
-            if (n < 18) m = m * 10 + digit(f[i]), ++n;  // finer than 1e-18 s is noise
+            if (n < 9) m = m * 10 + digit(f[i]), ++n;  // finer than 1 ns is noise (see above)
         }
         frac = static_cast<double>(m) / kPow10[n];
     }
@@ -507,16 +625,15 @@ ParseResult parse_sentence(std::string_view line, const ParserOptions& options) 
     }
 
     // One pass over the body: its checksum, whether every byte is printable, and the commas.
-    unsigned sum = 0, bad = 0;
-    std::size_t commas = 0, star = 1;
-    for (; star < n; ++star) {
-        const auto c = static_cast<unsigned char>(s[star]);
-        if (c == '*') break;
-        sum ^= c;
-        bad |= static_cast<unsigned>(c - 0x20U > 0x5EU);
-        commas += c == ',';
-    }
-    for (std::size_t i = star; i < n; ++i) bad |= static_cast<unsigned>(static_cast<unsigned char>(s[i]) - 0x20U > 0x5EU);
+    const BodyScan body = scan_body(s, n);
+    const std::size_t star = body.star, commas = body.commas;
+    const unsigned sum = body.sum;
+    // After the '*': printable too. Two hex digits (the usual case) are; anything else is looked at.
+    const int hi = n - star == 3 ? hex_value(static_cast<unsigned char>(s[star + 1])) : -1;
+    const int lo = n - star == 3 ? hex_value(static_cast<unsigned char>(s[star + 2])) : -1;
+    bool bad = body.non_printable;
+    if (hi < 0 || lo < 0)
+        for (std::size_t i = star; i < n; ++i) bad |= static_cast<unsigned char>(s[i]) - 0x20U > 0x5EU;
     if (bad) {
         refuse(Reason::non_printable);
         return result;
@@ -527,28 +644,22 @@ ParseResult parse_sentence(std::string_view line, const ParserOptions& options) 
             return result;
         }
     } else {
-        const int hi = n - star == 3 ? hex_value(static_cast<unsigned char>(s[star + 1])) : -1;
-        const int lo = n - star == 3 ? hex_value(static_cast<unsigned char>(s[star + 2])) : -1;
         if (hi < 0 || lo < 0 || static_cast<unsigned>(hi * 16 + lo) != sum) {
             refuse(Reason::bad_checksum);
             return result;
         }
     }
 
-    // The address: a two-character talker and a three-letter formatter; $P… is proprietary.
-    std::size_t alen = 0;
-    while (1 + alen < star && s[1 + alen] != ',') ++alen;
-    if (alen > 0 && s[1] == 'P') {
+    // The address: a two-character talker and a three-letter formatter; $P… is proprietary. The address
+    // is s[1..5], followed by the first comma (s[6]) or by the end of the body (star == 6); five
+    // letters or digits contain no comma, so that is all there is to check.
+    if (star > 1 && s[1] == 'P') {
         refuse(Reason::unknown_sentence);
         return result;
     }
-    if (alen != 5) {
-        refuse(Reason::bad_address);
-        return result;
-    }
     const char* const a = s + 1;
-    if (!(is_upper(a[0]) || is_digit(a[0])) || !(is_upper(a[1]) || is_digit(a[1])) || !is_upper(a[2]) ||
-        !is_upper(a[3]) || !is_upper(a[4])) {
+    if (star < 6 || (star > 6 && s[6] != ',') || !(is_upper(a[0]) || is_digit(a[0])) ||
+        !(is_upper(a[1]) || is_digit(a[1])) || !is_upper(a[2]) || !is_upper(a[3]) || !is_upper(a[4])) {
         refuse(Reason::bad_address);
         return result;
     }

@@ -140,6 +140,18 @@ std::string read_input(const std::string& name, std::size_t max_bytes) {
     return out;
 }
 
+void write_fully(int fd, std::string_view text, const std::string& path) {
+    std::size_t done = 0;
+    while (done < text.size()) {
+        const ssize_t w = ::write(fd, text.data() + done, text.size() - done);
+        if (w < 0) {
+            if (errno == EINTR) continue;
+            throw std::runtime_error(fmt::format("{}: write failed: {}", path, std::strerror(errno)));
+        }
+        done += static_cast<std::size_t>(w);
+    }
+}
+
 void write_output(const std::string& path, const std::string& text) {
     if (path.empty() || path == "-") {
         std::cout << text << std::flush;
@@ -152,17 +164,12 @@ void write_output(const std::string& path, const std::string& text) {
     std::string tmpl = (dir / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
     int fd = ::mkstemp(tmpl.data());
     if (fd < 0) throw std::runtime_error(fmt::format("{}: cannot create a file in {}: {}", path, dir.string(), std::strerror(errno)));
-    std::size_t done = 0;
-    while (done < text.size()) {
-        const ssize_t w = ::write(fd, text.data() + done, text.size() - done);
-        if (w < 0) {
-            if (errno == EINTR) continue;
-            const int err = errno;
-            ::close(fd);
-            ::unlink(tmpl.c_str());
-            throw std::runtime_error(fmt::format("{}: write failed: {}", path, std::strerror(err)));
-        }
-        done += static_cast<std::size_t>(w);
+    try {
+        write_fully(fd, text, path);
+    } catch (...) {
+        ::close(fd);
+        ::unlink(tmpl.c_str());
+        throw;
     }
     if (::fsync(fd) != 0 || ::close(fd) != 0) {
         const int err = errno;

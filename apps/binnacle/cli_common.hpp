@@ -4,6 +4,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -33,6 +34,10 @@ std::string display_name(const std::string& name);
 /// Writes `text` to `path` ("-" or empty: standard output) atomically: to a temporary file in the same
 /// directory, flushed, then renamed over the target, so a failure never leaves a half-written file.
 void write_output(const std::string& path, const std::string& text);
+
+/// Writes all of `text` to the open descriptor (again after EINTR). Throws std::runtime_error naming
+/// `path` and the system's reason.
+void write_fully(int fd, std::string_view text, const std::string& path);
 
 /// Parses "A,B,C,D,E" in degrees (each may use E/W notation, e.g. "0.5E"). Throws InputError naming
 /// `option`.

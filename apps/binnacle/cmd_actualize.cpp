@@ -246,23 +246,11 @@ Runner add_actualize(CLI::App& app) {
         if (!o->vessel.empty()) {
             if (!o->table.coefficients.empty() || !o->table.record.empty())
                 throw InputError("give either --vessel (the compass record) or --coefficients/--record", "--vessel");
-            record = std::make_unique<Record>(record_path(o->db),
-                                              o->dry_run ? Record::Mode::read_only : Record::Mode::read_write);
-            const Vessel v = record->find_vessel(o->vessel);
-            compass = record->find_compass(v.id, o->compass);
-            adjustment = record->latest_adjustment(compass.id);
-            if (!adjustment)
-                throw InputError(fmt::format("compass \"{}\" of {} has no full adjustment in the record (binnacle swing "
-                                             "record)",
-                                             compass.name, v.name),
-                                 "--vessel");
-            table.coefficients = from_degrees({adjustment->A, adjustment->B, adjustment->C, adjustment->D, adjustment->E});
-            if (o->table.lambda) table.lambda = *o->table.lambda;
-            else if (adjustment->lambda) table.lambda = *adjustment->lambda;
-            else
-                throw InputError(fmt::format("the full adjustment of {} has no λ (no H_k/H was observed): give --lambda",
-                                             adjustment->date),
-                                 "--lambda");
+            RecordTable rt = load_record_table(o->db, o->vessel, o->compass, o->table.lambda, o->dry_run);
+            record = std::move(rt.record);
+            compass = rt.compass;
+            adjustment = rt.adjustment;
+            table = rt.table;
             if (o->table_errors && adjustment->se_A)
                 table_se = from_degrees({*adjustment->se_A, 0.0, 0.0, adjustment->se_D.value_or(0.0),
                                          adjustment->se_E.value_or(0.0)});

@@ -200,16 +200,11 @@ LoadedSession load_session(const AdjustCliOptions& o) {
 void append_durably(const std::string& path, const std::string& text) {
     const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
     if (fd < 0) throw std::runtime_error(fmt::format("{}: cannot open for writing: {}", path, std::strerror(errno)));
-    std::size_t done = 0;
-    while (done < text.size()) {
-        const ssize_t w = ::write(fd, text.data() + done, text.size() - done);
-        if (w < 0) {
-            if (errno == EINTR) continue;
-            const int err = errno;
-            ::close(fd);
-            throw std::runtime_error(fmt::format("{}: write failed: {}", path, std::strerror(err)));
-        }
-        done += static_cast<std::size_t>(w);
+    try {
+        write_fully(fd, text, path);
+    } catch (...) {
+        ::close(fd);
+        throw;
     }
     if (::fsync(fd) != 0 || ::close(fd) != 0)
         throw std::runtime_error(fmt::format("{}: cannot flush to disk: {}", path, std::strerror(errno)));

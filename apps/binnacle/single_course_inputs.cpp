@@ -8,6 +8,7 @@
 
 #include "binnacle/error.hpp"
 #include "binnacle/record.hpp"
+#include "commands.hpp"
 
 namespace binnacle::cli {
 
@@ -20,6 +21,28 @@ void CompassTableOptions::add_to(CLI::App& cmd, bool required) {
     cmd.add_option("--record", record,
                    "instead of --coefficients/--lambda: the JSON that `binnacle analyze --json` wrote")
         ->excludes(c);
+}
+
+RecordTable load_record_table(const std::string& db, const std::string& vessel, const std::string& compass,
+                              std::optional<double> lambda, bool read_only, const std::string& option) {
+    RecordTable r;
+    r.record = std::make_unique<Record>(record_path(db), read_only ? Record::Mode::read_only : Record::Mode::read_write);
+    const Vessel v = r.record->find_vessel(vessel);
+    r.compass = r.record->find_compass(v.id, compass);
+    const std::optional<Adjustment> adjustment = r.record->latest_adjustment(r.compass.id);
+    if (!adjustment)
+        throw InputError(fmt::format("compass \"{}\" of {} has no full adjustment in the record (binnacle swing record)",
+                                     r.compass.name, v.name),
+                         option);
+    r.adjustment = *adjustment;
+    r.table.coefficients = from_degrees({adjustment->A, adjustment->B, adjustment->C, adjustment->D, adjustment->E});
+    if (lambda) r.table.lambda = *lambda;
+    else if (adjustment->lambda) r.table.lambda = *adjustment->lambda;
+    else
+        throw InputError(fmt::format("the full adjustment of {} has no λ (no H_k/H was observed): give --lambda",
+                                     adjustment->date),
+                         "--lambda");
+    return r;
 }
 
 CompassTable CompassTableOptions::load(bool required, std::optional<Coefficients>* std_errors) const {

@@ -1,12 +1,14 @@
 // CLI pieces shared by `actualize` and `accuracy`: the table state (coefficients and λ), the H_k/H forms.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "binnacle/accuracy.hpp"
 #include "binnacle/directive_force.hpp"
+#include "binnacle/record.hpp"
 #include "binnacle/single_course.hpp"
 #include "cli_common.hpp"
 
@@ -22,6 +24,19 @@ struct CompassTableOptions {
     /// `lambda_from_mean` is set when λ came from the record's lambda_mean.
     CompassTable load(bool required, std::optional<Coefficients>* std_errors = nullptr) const;
 };
+
+/// The table of a compass from its latest full adjustment in the compass record (`--vessel`, `--compass`,
+/// `--db`): the coefficients, λ (the adjustment's, or `lambda` when given), and the record kept open for
+/// whatever the command stores. Throws InputError naming `option` when the compass has no full adjustment
+/// or the adjustment has no λ and none is given.
+struct RecordTable {
+    std::unique_ptr<Record> record;
+    Compass compass;
+    Adjustment adjustment;
+    CompassTable table;
+};
+RecordTable load_record_table(const std::string& db, const std::string& vessel, const std::string& compass,
+                              std::optional<double> lambda, bool read_only, const std::string& option = "--vessel");
 
 /// The four H_k/H forms with their uncertainty options.
 struct HkOptions {

@@ -324,9 +324,9 @@ struct ParseStats {
 };
 
 /// Calls `f(line)` for every line of `buffer`, without its LF or CR LF; blank lines too (as empty
-/// views), but not the empty remainder after a final line end. A CR that is not followed by LF stays in
-/// the line (and parse_sentence refuses it as non_printable). No allocation; the views point into
-/// `buffer`.
+/// views), but not the empty remainder after a final line end. A CR inside a line (not followed by LF)
+/// stays in it (and parse_sentence refuses it as non_printable); a lone CR at the very end of the buffer
+/// is taken off like a line end (as parse_sentence does). No allocation; the views point into `buffer`.
 template <class F>
 void for_each_line(std::string_view buffer, F&& f) {
     const char* p = buffer.data();

@@ -56,6 +56,46 @@ TEST(NmeaFraming, LengthLimitCountsCrLf) {
     EXPECT_EQ(refusal(std::string(100000, 'x')), Reason::too_long);  // checked before anything is scanned
 }
 
+TEST(NmeaFraming, EveryLengthAndEveryPositionOfTheEightByteScan) {
+    // The frame is checked eight bytes at a time, with the last partial word read as the 8 bytes ending
+    // at the line's end: at every line length and every position of the body, a byte outside 0x20–0x7E
+    // is seen, a '*' ends the checksummed text, and every comma is counted (a lost comma would make
+    // the sentence truncated, an extra one would misplace the 'T').
+    const ParserOptions unlimited{.max_length = 0};
+    for (std::size_t pad = 0; pad < 64; ++pad) {
+        std::string body = "HEHDT,274.";
+        body.append(pad, '0');
+        body += ",T";
+        const std::string good = sentence(body);
+        ASSERT_EQ(parse_as<Hdt>(good, unlimited).heading_deg, 274.0) << good;
+        EXPECT_EQ(refusal(good.substr(0, good.size() - 1) + (good.back() == '0' ? "1" : "0"), unlimited),
+                  Reason::bad_checksum) << good;
+        EXPECT_EQ(parse_as<Hdt>(sentence(body + ",,"), unlimited).heading_deg, 274.0);  // later fields ignored
+        for (std::size_t i = 0; i < body.size(); ++i) {
+            for (const char b : {'\x01', '\x1f', '\x7f', '\x80', '\xff'}) {
+                std::string m = body;
+                m[i] = b;
+                EXPECT_EQ(refusal(sentence(m), unlimited), Reason::non_printable) << "pad " << pad << " at " << i;
+            }
+            // A '*' inside: the checksummed text ends there, and what follows is no '*hh'.
+            std::string star = body;
+            star[i] = '*';
+            EXPECT_EQ(refusal(sentence(star), unlimited), Reason::bad_checksum) << star;
+            // One more comma among the trailing zeros: field 2 becomes the zeros after it, which is no
+            // 'T' — unless the comma was the last zero, leaving field 2 null and the 'T' in field 3.
+            if (i > 10 && body[i] == '0') {
+                std::string comma = body;
+                comma[i] = ',';
+                if (body[i + 1] == ',') {
+                    EXPECT_EQ(parse_as<Hdt>(sentence(comma), unlimited).heading_deg, 274.0) << comma;
+                } else {
+                    EXPECT_EQ(refusal(sentence(comma), unlimited), Reason::bad_field) << comma;
+                }
+            }
+        }
+    }
+}
+
 TEST(NmeaFraming, ChecksumHexEitherCase) {
     EXPECT_TRUE(parse_sentence("$GPROT,,*5E").ok());  // [marnav]
     EXPECT_TRUE(parse_sentence("$GPROT,,*5e").ok());

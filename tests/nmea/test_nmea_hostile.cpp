@@ -250,7 +250,8 @@ TEST(NmeaProperty, HundredThousandRandomLinesNeverCrashAndAreAllCounted) {
         "4404.13993", "12118.86023", "5960.0", "9000.0", "18000.0", "001031.00", "235960", "240000",
         "100117", "290224", "310426", "2004", "-1", "+13", "14", "A", "V", "N", "S", "E", "W", "T", "M",
         "K", "G", "D", "MAGX", "PITCH", "1e400", "nan", "inf", "1.2.3", "-", ".", "+-1", "0x10",
-        "99999999999999999999999", "0.0000000000000000000000001", "ABCDEFGHIJKLMNOPQ"};
+        "99999999999999999999999", "0.0000000000000000000000001", "ABCDEFGHIJKLMNOPQ",
+        "235960.999999999999999999", "235959.9999999999"};
 
     const ParserOptions options_list[] = {{}, {.require_checksum = false}, {.max_length = 0}};
     ParseStats stats;
@@ -288,17 +289,40 @@ TEST(NmeaProperty, HundredThousandRandomLinesNeverCrashAndAreAllCounted) {
                     line = sentence(std::string_view(line).substr(1, star - 1));
                 break;
             }
-            default: {  // a well-framed sentence of random fields
+            default: {  // a well-framed sentence: random fields, or a real one's fields with a few replaced
                 static constexpr std::size_t kFieldCounts[] = {5, 2, 2, 2, 2, 12, 14, 9, 6, 8};
+                // One valid field list of each type (kFieldCounts[type] fields each), in kFormatters' order.
+                static constexpr std::string_view kTemplates[][14] = {
+                    {"45.8", "1.5", "W", "0.6", "E"},
+                    {"45.8", "M"},
+                    {"274.07", "T"},
+                    {"123.456", "A"},
+                    {"-12.5", "A"},
+                    {"001031.00", "A", "4404.13993", "N", "12118.86023", "W", "0.146", "54.7", "100117", "3.5",
+                     "W", "A"},
+                    {"001043.00", "4404.14036", "N", "12118.85961", "W", "1", "12", "0.98", "1113.0", "M", "-21.3",
+                     "M", "3.2", "0000"},
+                    {"220.86", "T", "200.1", "M", "2.550", "N", "4.724", "K", "A"},
+                    {"160012.71", "11", "03", "2004", "-1", "00"},
+                    {"G", "367", "", "MAGX", "G", "2420", "", "MAGY"},
+                };
                 const std::size_t type = uniform(std::size(kFormatters));
                 std::string body = "GP";
                 body += kFormatters[type];
                 // Mostly the sentence's own field count (give or take one), so that the fields are read.
                 const std::size_t fields =
                     uniform(5) == 0 ? uniform(16) : kFieldCounts[type] + uniform(3) - (kFieldCounts[type] > 2 ? 1 : 0);
+                // All fields random (which a field parser nearly always refuses: 2 % of such lines parse),
+                // or the template's fields with 0–2 of them replaced by random tokens, so that every type
+                // parses often and edge values (360, 235960, 5960.0, 18000.0 …) land in every position.
+                const bool all_random = uniform(2) == 0;
+                std::size_t replaced[2] = {kFieldCounts[type], kFieldCounts[type]};  // none by default
+                const std::size_t edits = uniform(3);
+                for (std::size_t e = 0; e < edits; ++e) replaced[e] = uniform(kFieldCounts[type]);
                 for (std::size_t k = 0; k < fields; ++k) {
                     body += ',';
-                    body += kTokens[uniform(std::size(kTokens))];
+                    const bool from_template = !all_random && k < kFieldCounts[type] && k != replaced[0] && k != replaced[1];
+                    body += from_template ? kTemplates[type][k] : kTokens[uniform(std::size(kTokens))];
                 }
                 line = sentence(body);
                 if (uniform(4) == 0) line += "\r\n";
@@ -328,7 +352,7 @@ TEST(NmeaProperty, HundredThousandRandomLinesNeverCrashAndAreAllCounted) {
     EXPECT_EQ(stats.parsed_total() + stats.refused_total(), kLines);
     EXPECT_EQ(stats.parsed_total(), parsed);
     // The generators reach the field parsers: a good share of lines parse, and every reason occurs.
-    EXPECT_GT(parsed, kLines / 50);
+    EXPECT_GT(parsed, kLines / 20);
     for (std::size_t k = 0; k < reason_count; ++k)
         EXPECT_GT(stats.refused[k], 0U) << "reason " << name(static_cast<Reason>(k)) << " never produced";
     for (std::size_t k = 0; k < sentence_type_count; ++k)

@@ -365,6 +365,16 @@ TEST(NmeaZda, DateAllOrNothingAndChecks) {
     EXPECT_EQ(bad("GPZDA,120000,11,03,2004,1"), Reason::truncated);
 }
 
+TEST(NmeaZda, FractionOfASecondKeepsNineDecimalsAndNeverReaches61) {
+    // Eighteen nines would round to 1.0 in a double: the fraction is truncated to 1 ns instead.
+    const Zda leap = parse_as<Zda>(sentence("GPZDA,235960.999999999999999999,31,12,2016,,"));
+    EXPECT_LT(leap.time->second, 61.0);
+    EXPECT_DOUBLE_EQ(leap.time->second, 60.999999999);
+    const Zda last = parse_as<Zda>(sentence("GPZDA,235959.99999999999999,,,,,"));
+    EXPECT_LT(last.time->second, 60.0);
+    EXPECT_DOUBLE_EQ(parse_as<Zda>(sentence("GPZDA,120000.123456789987,,,,,")).time->second, 0.123456789);
+}
+
 // --------------------------------------------------------------------------------------------- XDR
 
 TEST(NmeaXdr, GpsdMagnetometerExample) {

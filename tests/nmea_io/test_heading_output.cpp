@@ -1,0 +1,88 @@
+// The corrected heading out (binnacle/heading_output.hpp): HDG and HDT checked against published
+// sentences and their checksums (computed independently, by XOR in Python), read back by the project's
+// parser; Signal K deltas with their paths and radians.
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "binnacle/error.hpp"
+#include "binnacle/heading_output.hpp"
+#include "binnacle/nmea.hpp"
+
+namespace binnacle::nmea {
+namespace {
+
+TEST(HeadingOutput, HdgAsPublished) {
+    // The common example of HDG (e.g. the NMEA 0183 reference of gpsd): $HCHDG,98.3,0.0,E,12.6,W*57.
+    EXPECT_EQ(format_hdg("HC", 98.3, 0.0, -12.6), "$HCHDG,98.3,0.0,E,12.6,W*57\r\n");
+    EXPECT_EQ(format_hdt("HE", 271.1), "$HEHDT,271.1,T*2A\r\n");
+    EXPECT_EQ(checksum("HEHDT,271.1,T"), 0x2A);
+}
+
+TEST(HeadingOutput, ReadBackByTheParser) {
+    for (double h : {0.0, 0.04, 359.96, 360.0, -10.0, 725.3, 123.45})
+        for (double dev : {-3.25, 0.0, 2.5})
+            for (double var : {-6.9, 0.04, 12.0}) {
+                const std::string s = format_hdg("HC", h, dev, var);
+                const ParseResult r = parse_sentence(std::string_view(s).substr(0, s.size() - 2));
+                ASSERT_TRUE(r.ok()) << s;
+                const Hdg* g = r.get_if<Hdg>();
+                ASSERT_NE(g, nullptr);
+                double want = std::fmod(std::round(h * 10) / 10, 360.0);
+                if (want < 0) want += 360;
+                EXPECT_NEAR(*g->heading_deg, want, 1e-9) << s;
+                EXPECT_LT(*g->heading_deg, 360.0) << s;
+                EXPECT_NEAR(*g->deviation_deg, std::round(dev * 10) / 10, 1e-9) << s;
+                EXPECT_NEAR(*g->variation_deg, std::round(var * 10) / 10, 1e-9) << s;
+            }
+    const std::string s = format_hdg("HC", 10, std::nullopt, std::nullopt);
+    EXPECT_EQ(s, "$HCHDG,10.0,,,,*73\r\n");  // checksum by XOR in Python
+    const ParseResult r = parse_sentence(std::string_view(s).substr(0, s.size() - 2));
+    ASSERT_TRUE(r.ok()) << s;
+    EXPECT_FALSE(r.get_if<Hdg>()->deviation_deg) << "null fields, never 0.0";
+}
+
+TEST(HeadingOutput, RefusesNonsense) {
+    EXPECT_THROW(format_hdg("hc", 1, 0, 0), InputError);
+    EXPECT_THROW(format_hdg("HCX", 1, 0, 0), InputError);
+    EXPECT_THROW(format_hdg("HC", NAN, 0, 0), InputError);
+    EXPECT_THROW(format_hdg("HC", 1, INFINITY, 0), InputError);
+    EXPECT_THROW(format_hdg("HC", 1, 0, 200), InputError);
+    EXPECT_THROW(format_hdt("HE", INFINITY), InputError);
+}
+
+TEST(HeadingOutput, SignalKDelta) {
+    SignalKHeading v;
+    v.heading_magnetic_deg = 90.0;
+    v.heading_true_deg = 365.0;
+    v.magnetic_deviation_deg = -2.0;
+    v.magnetic_variation_deg = 6.9;
+    const nlohmann::json j = nlohmann::json::parse(signalk_delta(v, "2026-06-01T12:00:00.100Z"));
+    EXPECT_EQ(j.at("context"), "vessels.self");
+    const auto& u = j.at("updates").at(0);
+    EXPECT_EQ(u.at("timestamp"), "2026-06-01T12:00:00.100Z");
+    EXPECT_EQ(u.at("source").at("label"), "binnacle");
+    std::map<std::string, double> got;
+    for (const auto& p : u.at("values")) got[p.at("path").get<std::string>()] = p.at("value").get<double>();
+    const double r = std::numbers::pi / 180;
+    EXPECT_NEAR(got.at("navigation.headingMagnetic"), 90 * r, 1e-12);
+    EXPECT_NEAR(got.at("navigation.headingTrue"), 5 * r, 1e-12) << "headings in [0, 2π)";
+    EXPECT_NEAR(got.at("navigation.magneticDeviation"), -2 * r, 1e-12);
+    EXPECT_NEAR(got.at("navigation.magneticVariation"), 6.9 * r, 1e-12);
+    const nlohmann::json only = nlohmann::json::parse(signalk_delta(SignalKHeading{}, ""));
+    EXPECT_TRUE(only.at("updates").at(0).at("values").empty());
+    EXPECT_FALSE(only.at("updates").at(0).contains("timestamp"));
+}
+
+TEST(HeadingOutput, IsoTimes) {
+    EXPECT_EQ(iso8601_utc(1780315200.1), "2026-06-01T12:00:00.100Z");
+    EXPECT_EQ(iso8601_utc(951868799.9996), "2000-03-01T00:00:00.000Z");
+    EXPECT_EQ(iso8601_utc(0), "1970-01-01T00:00:00.000Z");
+    EXPECT_EQ(iso8601_utc(-0.5), "1969-12-31T23:59:59.500Z");
+    EXPECT_THROW(iso8601_utc(NAN), InputError);
+}
+
+}  // namespace
+}  // namespace binnacle::nmea
