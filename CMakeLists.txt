@@ -17,6 +17,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -64,6 +65,10 @@ add_library(binnacle
   src/correction.cpp
   src/adjustment.cpp
   src/simulated_adjuster.cpp
+  src/voyage.cpp
+  src/monitor.cpp
+  src/nmea_source.cpp
+  src/heading_output.cpp
 )
 target_include_directories(binnacle PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -71,7 +76,7 @@ target_include_directories(binnacle PUBLIC
 target_include_directories(binnacle PRIVATE ${GeographicLib_INCLUDE_DIRS})
 target_compile_definitions(binnacle PRIVATE BINNACLE_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   BINNACLE_INSTALL_DATA_DIR="${CMAKE_INSTALL_PREFIX}/share/binnacle")
-target_link_libraries(binnacle PUBLIC fmt::fmt PRIVATE ${GeographicLib_LIBRARIES} PkgConfig::ERFA Eigen3::Eigen SQLite::SQLite3 nlohmann_json::nlohmann_json binnacle_warnings Threads::Threads)
+target_link_libraries(binnacle PUBLIC fmt::fmt PRIVATE ${GeographicLib_LIBRARIES} PkgConfig::ERFA Eigen3::Eigen SQLite::SQLite3 nlohmann_json::nlohmann_json binnacle_warnings Threads::Threads ZLIB::ZLIB)
 
 add_executable(binnacle_cli
   apps/binnacle/main.cpp
@@ -89,6 +94,7 @@ add_executable(binnacle_cli
   apps/binnacle/cmd_correct.cpp apps/binnacle/corrector_input.cpp
   apps/binnacle/cmd_simulate.cpp
   apps/binnacle/cmd_adjust.cpp
+  apps/binnacle/cmd_nmea.cpp
   apps/binnacle/ship_input.cpp
   apps/binnacle/cmd_analyze.cpp
   apps/binnacle/cmd_table.cpp

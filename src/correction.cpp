@@ -1,4 +1,4 @@
-// The single-setting correction from a swing (docs/correctors.md §7): the equivalent bare ship from the
+// The single-setting correction from a swing (docs/correctors.md §8): the equivalent bare ship from the
 // swing's coefficients and the present correctors, then spheres, bar, heeling magnet and the B and C magnets
 // solved in that order on the exact corrected ship (correctors.hpp), and the table predicted.
 #include "binnacle/correction.hpp"
@@ -75,6 +75,14 @@ void check_request(const CorrectionRequest& r) {
         check_finite(*r.bar_c_change, "bar_c_change", "the bar's change of c");
         if (std::fabs(*r.bar_c_change) > 1.0) throw bad("bar_c_change", "a change of c must be within ±1");
     }
+    if (r.bar) {
+        check_finite(r.bar->length_m, "bar_wanted.length_m", "the bar length wanted");
+        if (r.bar->length_m < 0.0 || r.bar->length_m > 3.0)
+            throw bad("bar_wanted.length_m",
+                      fmt::format("the bar length wanted must be from 0 to 3 m, not {} m", r.bar->length_m));
+        if (r.bar->length_m > 0.0 && r.bar->side == BarSide::none)
+            throw bad("bar_wanted.side", "a bar of non-zero length must be forward or aft");
+    }
     if (r.vertical_force_ratio && r.heeling_J)
         throw bad("vertical_force_ratio", "give either the vertical force ratio or J, not both");
     if (r.vertical_force_ratio) {
@@ -131,6 +139,12 @@ void check_limits(const BinnacleLimits& l) {
     if (l.c_tray) check_tray_limits(*l.c_tray, "limits.c_tray");
     if (l.heeling_tray) check_tray_limits(*l.heeling_tray, "limits.heeling_tray");
     if (l.spheres) check_sphere_limits(*l.spheres);
+    if (l.bar_max_length_m) {
+        check_finite(*l.bar_max_length_m, "limits.bar_max_length_m", "the longest bar");
+        if (!(*l.bar_max_length_m > 0.0 && *l.bar_max_length_m <= 3.0))
+            throw bad("limits.bar_max_length_m",
+                      fmt::format("the longest bar the holder takes must be in (0, 3] m, not {} m", *l.bar_max_length_m));
+    }
 }
 
 PoissonShip3D minus(const PoissonShip3D& ship, const PoissonChange& c) {
@@ -311,6 +325,24 @@ CorrectorInstruction bar_instruction(const FlindersBar& before, const FlindersBa
 
 // --- the pieces ---------------------------------------------------------------------------------------------
 
+BarSetting bar_for_c_change(double c_change, const FlindersBar& now, const CorrectorGeometry& geometry,
+                            const BinnacleLimits& limits) {
+    check_finite(c_change, "bar_c_change", "the bar's change of c");
+    check_limits(limits);
+    BarSetting b;
+    try {
+        b = bar_length_for(c_change, now, geometry);
+    } catch (const DomainError& e) {
+        throw DomainError(std::string("Flinders bar: ") + e.what());
+    }
+    if (limits.bar_max_length_m && b.length_m > *limits.bar_max_length_m)
+        throw DomainError(fmt::format(
+            "Flinders bar: the bar wanted is {} long, longer than the {} its holder takes: fit the bar closer to "
+            "the compass, or a bar of more iron (a larger bar constant)",
+            metres_inches(b.length_m), metres_inches(*limits.bar_max_length_m)));
+    return b;
+}
+
 PoissonShip3D bare_ship_from_swing(const CorrectionRequest& r, const CorrectorGeometry& geometry) {
     check_request(r);
     PoissonShip3D s;
@@ -372,7 +404,7 @@ double sphere_distance_for_D(const PoissonShip& ship, double radius, SpherePlace
             "{}: smaller spheres are needed",
             format_number(100.0 * radius, 2), line_name(placement), cm(d_max), deg(far), deg(target)));
     }
-    // Bisection: f changes sign on [lo, hi]; D is monotonic in d there (docs/correctors.md §7).
+    // Bisection: f changes sign on [lo, hi]; D is monotonic in d there (docs/correctors.md §8).
     double lo = d_min, hi = d_max, f_lo = f_near;
     for (int i = 0; i < 200 && hi - lo > 1e-15 * hi; ++i) {
         const double mid = 0.5 * (lo + hi);
@@ -570,17 +602,25 @@ CorrectionResult correct_from_swing(const CorrectionRequest& r, const CorrectorG
         if (std::fabs(D_now - r.target_D) > negligible_coefficient) {
             if (!limits.spheres)
                 throw bad("limits.spheres", "D must be corrected, but the geometry gives no sphere limits");
-            s1.spheres = spheres_for_D(bare.horizontal, r.target_D, r.present.spheres, geometry.sphere_kappa,
-                                       *limits.spheres);
+            try {
+                s1.spheres = spheres_for_D(bare.horizontal, r.target_D, r.present.spheres, geometry.sphere_kappa,
+                                           *limits.spheres);
+            } catch (const DomainError& e) {
+                throw DomainError(std::string("D spheres: ") + e.what());
+            }
         }
     }
     // 2. The Flinders bar, when asked: bar_length_for from the bar fitted now (correctors.hpp).
     if (r.bar_c_change) {
-        const BarSetting b = bar_length_for(*r.bar_c_change, r.present.bar, geometry);
+        const BarSetting b = bar_for_c_change(*r.bar_c_change, r.present.bar, geometry, limits);
         s1.bar = FlindersBar{b.side, b.length_m};
     } else if (r.bar) {
         s1.bar = *r.bar;
         if (s1.bar.length_m == 0.0) s1.bar.side = BarSide::none;
+        if (limits.bar_max_length_m && s1.bar.length_m > *limits.bar_max_length_m)
+            throw bad("bar_wanted.length_m", fmt::format("the bar wanted ({}) is longer than the {} its holder takes",
+                                                         metres_inches(s1.bar.length_m),
+                                                         metres_inches(*limits.bar_max_length_m)));
     }
     // 3. The heeling magnet: J = [(e − k)Z − R]/λH (heel.hpp) with the new spheres and bar; the magnet adds ΔR.
     if (heeling) {

@@ -1,6 +1,6 @@
 // binnacle correct: the single-setting correction from a swing -- the corrector changes that bring B, C, D
 // (and J) to zero or to targets, in the adjuster's units, and the table predicted after them
-// (correction.hpp, docs/correctors.md §7).
+// (correction.hpp, docs/correctors.md §8).
 #include <charconv>
 #include <cmath>
 
@@ -24,7 +24,7 @@ struct CorrectOptions {
     std::string field, at, date, data_dir;
     std::string correctors, geometry;
     std::string target_b = "0", target_c = "0", target_d;
-    double target_j = 0.0;
+    std::optional<double> target_j;
     std::optional<double> bar_change, bar_length;
     std::string bar_side;
     std::optional<double> vfi_ratio, heeling_j;
@@ -184,7 +184,7 @@ Runner add_correct(CLI::App& app) {
         std::string field_text;
         if (!o->field.empty()) {
             req.field = parse_field(o->field);
-            field_text = "--field";
+            field_text = "given with --field";
         } else if (!o->at.empty()) {
             const GeoPosition pos = parse_position(o->at, "--at");
             const double t = o->date.empty() ? today_decimal_year()
@@ -205,7 +205,9 @@ Runner add_correct(CLI::App& app) {
         req.target_B = parse_target(o->target_b, "--target-b");
         req.target_C = parse_target(o->target_c, "--target-c");
         req.target_D = o->target_d.empty() ? 0.0 : parse_target(o->target_d, "--target-d");
-        req.target_J = o->target_j;
+        if (o->target_j && !o->vfi_ratio && !o->heeling_j)
+            throw InputError("a target J needs the heeling data: give --vfi-ratio or --heeling-J", "--target-j");
+        req.target_J = o->target_j.value_or(0.0);
         req.correct_spheres = !o->no_spheres;
         req.bar_c_change = o->bar_change;
         if (o->bar_length) {
@@ -243,6 +245,10 @@ Runner add_correct(CLI::App& app) {
                                     : f == "heeling_J"              ? "--heeling-J"
                                     : f == "c_change"               ? "--bar-change"
                                     : f == "bar_c_change"           ? "--bar-change"
+                                    : f.rfind("bar_wanted", 0) == 0 ? "--bar-length"
+                                    : f == "target_J"               ? "--target-j"
+                                    : f == "table_step"             ? "--step"
+                                    : f == "limit"                  ? "--limit"
                                                                     : "";
             throw InputError(e.reason(), src, 0, src.empty() ? f : std::string());
         }
@@ -326,6 +332,8 @@ Runner add_correct(CLI::App& app) {
             text += format_table_text(res.table, TableEntry::compass);
             text += largest_text(res.largest) + "\n";
             for (const auto& w : res.warnings) text += "WARNING: " + w + "\n";
+            text += "Swing the ship after the correction to check the table: the prediction is the corrector model's "
+                    "(docs/correctors.md), which leaves out the correctors' induction of one another.\n";
             text += "\nFor the record (binnacle swing record … --corrector):\n";
             for (const auto& c : states) text += fmt::format("  --corrector \"{}\"\n", record_argument(c));
         }

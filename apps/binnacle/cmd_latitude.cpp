@@ -10,9 +10,11 @@
 #include <fmt/format.h>
 
 #include "binnacle/angle.hpp"
+#include "binnacle/correction.hpp"
 #include "binnacle/geomagnetism.hpp"
 #include "binnacle/latitude.hpp"
 #include "commands.hpp"
+#include "corrector_input.hpp"
 #include "single_course_inputs.hpp"
 
 namespace binnacle::cli {
@@ -34,6 +36,7 @@ struct LatitudeOptions {
     std::string data_dir;
     bool json = false;
     std::string output;
+    std::string geometry, correctors;  ///< the binnacle and its correctors: the Flinders bar's length
 };
 
 std::string trim(const std::string& s) {
@@ -160,6 +163,7 @@ struct Scenario {
     std::string label;  ///< for the text
     PermanentInducedSplit split;
     std::optional<FlindersBarAdvice> bar;
+    std::optional<BarSetting> bar_setting;  ///< with --geometry: the bar for bar->c_change (correction.hpp)
     std::optional<Coefficients> destination;
     std::optional<SemicircularPrediction> destination_bc;
     std::optional<LargestDeviation> destination_largest;
@@ -297,6 +301,14 @@ Runner add_latitude(CLI::App& app) {
         "--data-dir", o->data_dir,
         "directory holding wmm2025.wmm and wmm2025.wmm.cof (default $BINNACLE_DATA, else the shipped "
         "data)");
+    auto* geometry = cmd->add_option("--geometry", o->geometry,
+                                     "the binnacle (examples/binnacle_geometry.json): with --correctors, the "
+                                     "Flinders bar length for the advised change of c");
+    auto* correctors = cmd->add_option("--correctors", o->correctors,
+                                       "with --geometry: the correctors fitted now (examples/correctors.json), "
+                                       "for the bar fitted now");
+    geometry->needs(correctors);
+    correctors->needs(geometry);
     cmd->add_flag("--json", o->json, "print JSON");
     cmd->add_option("-o,--output", o->output, "write to this file (atomically) instead of standard output");
     describe(
@@ -399,6 +411,17 @@ Runner add_latitude(CLI::App& app) {
         for (std::size_t i = 0; i < others.size(); ++i)
             if (others[i].date) check_date(*others[i].date, fmt::format("--place {}", i + 1));
 
+        // The binnacle, for the bar's length (the same function as `binnacle correct --bar-change`).
+        std::optional<CorrectorSettings> fitted_now;
+        std::optional<BinnacleGeometry> binnacle;
+        if (!o->geometry.empty()) {
+            if (o->correctors == "-" && o->geometry == "-")
+                throw InputError("only one of --correctors and --geometry can be read from standard input",
+                                 "--geometry");
+            fitted_now = load_corrector_settings(o->correctors);
+            binnacle = load_binnacle_geometry(o->geometry);
+        }
+
         // --- the places and their fields --------------------------------------------------------------
         const std::string table_source =
             o->table.record.empty() ? "--coefficients" : display_name(o->table.record);
@@ -476,6 +499,20 @@ Runner add_latitude(CLI::App& app) {
             s.warnings = s.split.warnings;
             if (mode != "bracket")
                 s.bar = flinders_bar_advice(s.split, field_here, field_dest, "the destination");
+            if (s.bar && binnacle && s.bar->side != BarSide::none) {
+                try {
+                    s.bar_setting = bar_for_c_change(s.bar->c_change, fitted_now->bar, binnacle->geometry,
+                                                     binnacle->limits);
+                } catch (const InputError& e) {
+                    const InputError a =
+                        attribute_to_files(e, display_name(o->correctors), display_name(o->geometry));
+                    if (!a.source().empty()) throw a;
+                    throw InputError(e.reason(), "--geometry", 0, e.field());
+                } catch (const DomainError& e) {
+                    s.warnings.push_back(std::string(e.what()) + " -- the advised change of c cannot be made with "
+                                                                 "this binnacle's bar");
+                }
+            }
             if (dest) {
                 s.destination_bc = predict_semicircular(s.split, *field_dest);
                 s.destination = predict_coefficients(table, s.split, *field_dest);
@@ -564,6 +601,17 @@ Runner add_latitude(CLI::App& app) {
                 x["name"] = s.name;
                 x["split"] = split_json(s.split);
                 x["flinders_bar"] = s.bar ? bar_json(*s.bar) : nlohmann::ordered_json(nullptr);
+                if (s.bar) {
+                    if (s.bar_setting) {
+                        nlohmann::ordered_json b;
+                        b["side"] = side_name(s.bar_setting->side);
+                        b["length_m"] = number_or_null(s.bar_setting->length_m);
+                        b["length_in"] = number_or_null(s.bar_setting->length_in);
+                        x["flinders_bar"]["bar_setting"] = b;
+                    } else {
+                        x["flinders_bar"]["bar_setting"] = nullptr;
+                    }
+                }
                 if (s.destination) {
                     nlohmann::ordered_json d;
                     d["coefficients"] = to_json(to_degrees(*s.destination));
@@ -678,6 +726,22 @@ Runner add_latitude(CLI::App& app) {
                     text += "\n";
                 }
                 if (s.bar) text += "  Flinders bar: " + s.bar->advice + "\n";
+                if (s.bar_setting) {
+                    const FlindersBar& now = fitted_now->bar;
+                    const bool fitted = now.side != BarSide::none && now.length_m > 0.0;
+                    const std::string then =
+                        s.bar_setting->side == BarSide::none || s.bar_setting->length_m == 0.0
+                            ? std::string("no bar")
+                            : fmt::format("the bar {} of the compass, {} m ({} in) long",
+                                          side_name(s.bar_setting->side), format_number(s.bar_setting->length_m, 3),
+                                          format_number(s.bar_setting->length_in, 1));
+                    const std::string was =
+                        fitted ? fmt::format("now {}, {} m", side_name(now.side), format_number(now.length_m, 3))
+                               : std::string("now no bar");
+                    text += fmt::format("  with this binnacle: {} ({}); then `binnacle correct --bar-change {}` "
+                                        "re-corrects B with the fore-and-aft magnets\n",
+                                        then, was, format_number(s.bar->c_change, 6, true));
+                }
                 if (s.destination_bc) {
                     const auto& d = *s.destination_bc;
                     text += fmt::format("  destination {}  H {:.0f} nT  Z {:.0f} nT\n", format_position(*dest),

@@ -6,9 +6,11 @@
 
 #include "binnacle/analysis.hpp"
 #include "binnacle/angle.hpp"
+#include "binnacle/correction.hpp"
 #include "binnacle/record.hpp"
 #include "binnacle/swing_csv.hpp"
 #include "commands.hpp"
+#include "corrector_input.hpp"
 #include "report.hpp"
 #include "single_course_inputs.hpp"
 
@@ -213,7 +215,7 @@ Runner add_compass_cmd(CLI::App& app) {
 
 Runner add_swing(CLI::App& app) {
     struct O {
-        std::string db, input, vessel, compass, date, place, adjuster, correctors_text, source, note;
+        std::string db, input, vessel, compass, date, place, adjuster, correctors_text, source, note, correctors_file;
         std::optional<double> lat, lon, h_nt, z_nt;
         std::vector<std::string> correctors;
         bool json = false;
@@ -236,13 +238,19 @@ Runner add_swing(CLI::App& app) {
                     "corrector state after adjustment, KIND;COUNT;SIDE;POSITION[;NOTE], repeatable, e.g. "
                     "\"B magnets;2;red forward;tray 3\"");
     rec->add_option("--correctors-text", o->correctors_text, "corrector state in free text");
+    rec->add_option("--correctors-file", o->correctors_file,
+                    "corrector state after adjustment as the JSON of examples/correctors.json (what binnacle correct "
+                    "--new-correctors writes); with --corrector, both are kept");
     rec->add_option("--source", o->source, "how the deviations were found (for lines without a source column)");
     rec->add_option("--note", o->note, "free text");
     add_db_option(rec, o->db);
     rec->add_flag("--json", o->json, "print JSON");
     describe(*cmd,
              "  binnacle swing record examples/swing.csv --vessel 9074729 --compass standard --date 2026-11-28 \\\n"
-             "      --place \"Szczecin\" --adjuster \"J. Kowalski\" --corrector \"B magnets;2;red forward;tray 3\"\n");
+             "      --place \"Szczecin\" --adjuster \"J. Kowalski\" --corrector \"B magnets;2;red forward;tray 3\"\n"
+             "  binnacle swing record check-swing.csv --vessel 9074729 --correctors-file new-correctors.json\n"
+             "Record the swing made at the end of a full adjustment (binnacle adjust), with H_k/H on each heading: its\n"
+             "λ, A, D, E and M, N, U, V are what the single-course method restores B and C from.\n");
     return [o]() {
         Adjustment a;
         a.date = o->date.empty() ? iso_date_from_days(today_days()) : o->date;
@@ -256,6 +264,8 @@ Runner add_swing(CLI::App& app) {
         } catch (const InputError& e) {
             throw e.with_context(display_name(o->input), 0, "");
         }
+        if (!o->correctors_file.empty())
+            for (CorrectorState& st : corrector_states(load_corrector_settings(o->correctors_file))) a.correctors.push_back(std::move(st));
         for (const auto& c : o->correctors) a.correctors.push_back(parse_corrector(c));
         const CoefficientsDeg c = to_degrees(an.coefficients);
         a.place = o->place, a.adjuster = o->adjuster, a.latitude = o->lat, a.longitude = o->lon;

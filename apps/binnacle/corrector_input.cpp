@@ -282,7 +282,7 @@ BinnacleGeometry parse_binnacle_geometry(const std::string& text, const std::str
     const json j = parse_strict(text, source);
     const Obj top(j, source, "",
                   {"magnet_moment_Am2", "heeling_magnet_moment_Am2", "sphere_kappa", "bar_distance_m", "bar_constant_m2",
-                   "b_tray", "c_tray", "heeling_tray", "spheres", "note"});
+                   "bar_max_length_m", "b_tray", "c_tray", "heeling_tray", "spheres", "note"});
     top.note("note");
     BinnacleGeometry g;
     g.geometry.magnet_moment_Am2 = top.number_or("magnet_moment_Am2", 0.0, 0.0, 1000.0, " A·m²");
@@ -292,6 +292,11 @@ BinnacleGeometry parse_binnacle_geometry(const std::string& text, const std::str
         throw top.error("sphere_kappa", "κ = (μr − 1)/(μr + 2) of the sphere iron must be in (0, 1]");
     g.geometry.bar_distance_m = top.number_or("bar_distance_m", 0.0, 0.0, 5.0, " m");
     g.geometry.bar_constant_m2 = top.number_or("bar_constant_m2", 0.0, 0.0, 1.0, " m²");
+    if (top.has("bar_max_length_m")) {
+        g.limits.bar_max_length_m = top.number("bar_max_length_m", 0.0, 3.0, " m");
+        if (!(*g.limits.bar_max_length_m > 0.0))
+            throw top.error("bar_max_length_m", "the longest bar the holder takes must be > 0 m");
+    }
     auto tray = [&](const char* key) -> std::optional<TrayLimits> {
         if (!top.has(key)) return std::nullopt;
         return read_tray_limits(Obj(top.at(key), source, key, {"min_depth_m", "max_depth_m", "max_count"}));
@@ -368,6 +373,7 @@ nlohmann::ordered_json binnacle_geometry_json(const BinnacleGeometry& g) {
     j["sphere_kappa"] = number_or_null(g.geometry.sphere_kappa);
     j["bar_distance_m"] = number_or_null(g.geometry.bar_distance_m);
     j["bar_constant_m2"] = number_or_null(g.geometry.bar_constant_m2);
+    if (g.limits.bar_max_length_m) j["bar_max_length_m"] = number_or_null(*g.limits.bar_max_length_m);
     if (g.limits.b_tray) j["b_tray"] = tray_limits_json(*g.limits.b_tray);
     if (g.limits.c_tray) j["c_tray"] = tray_limits_json(*g.limits.c_tray);
     if (g.limits.heeling_tray) j["heeling_tray"] = tray_limits_json(*g.limits.heeling_tray);

@@ -17,7 +17,7 @@
 // The geometry (examples/binnacle_geometry.json); every key optional, the limits needed only for a
 // corrector that must move:
 //   {"magnet_moment_Am2": 1.0, "heeling_magnet_moment_Am2": 2.0, "sphere_kappa": 0.97,
-//    "bar_distance_m": 0.28, "bar_constant_m2": 0.005,
+//    "bar_distance_m": 0.28, "bar_constant_m2": 0.005, "bar_max_length_m": 0.6,
 //    "b_tray": {"min_depth_m": 0.12, "max_depth_m": 0.55, "max_count": 12},
 //    "c_tray": {...}, "heeling_tray": {...},
 //    "spheres": {"min_clearance_m": 0.12, "max_distance_m": 0.42, "radii_m": [0.0508, 0.0635],

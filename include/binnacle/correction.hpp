@@ -1,4 +1,4 @@
-// binnacle/correction.hpp -- the single-setting correction from a swing (docs/correctors.md §7): given the
+// binnacle/correction.hpp -- the single-setting correction from a swing (docs/correctors.md §8): given the
 // coefficients and λ a swing found with the correctors as they are, the corrector settings that bring B, C,
 // D (and the heeling coefficient J) to zero or to chosen targets, and the table predicted after it.
 //
@@ -10,7 +10,7 @@
 // (PoissonShip::coefficients) are exact at this place in the corrector model: the bar's Δc·Z, the spheres'
 // Δa, Δe, Δk and the magnets' ΔP, ΔQ, ΔR all add.
 //
-// The order is an adjuster's (docs/correctors.md §7):
+// The order is an adjuster's (docs/correctors.md §8):
 //   1. the spheres, for D (they change λ, which rescales every coefficient by λ/λ′);
 //   2. the Flinders bar, only when asked (a Δc, e.g. from latitude.hpp's flinders_bar_advice, or a bar);
 //   3. the heeling magnet, when heeling data are given (J depends on e and k, which the spheres change);
@@ -55,6 +55,8 @@ struct SphereLimits {
 struct BinnacleLimits {
     std::optional<TrayLimits> b_tray, c_tray, heeling_tray;
     std::optional<SphereLimits> spheres;
+    /// The longest Flinders bar the bar's holder takes, m, (0, 3]; absent: any length bar_length_for gives.
+    std::optional<double> bar_max_length_m;
 };
 
 /// What the adjuster asks for.
@@ -123,6 +125,13 @@ CorrectionResult correct_from_swing(const CorrectionRequest& request, const Corr
                                     double limit_deg = 3.0);
 
 // --- the pieces, each usable alone -------------------------------------------------------------------------
+
+/// The Flinders bar that changes the ship's c by `c_change` (dimensionless) from the bar fitted now: correctors.hpp
+/// bar_length_for, refused (DomainError, "Flinders bar: …") when no length of the bar gives it or when it is longer
+/// than limits.bar_max_length_m. The one implementation of "the bar length that removes cZ": correct_from_swing
+/// and `binnacle latitude --geometry` call it with latitude.hpp's FlindersBarAdvice::c_change.
+BarSetting bar_for_c_change(double c_change, const FlindersBar& now, const CorrectorGeometry& geometry,
+                            const BinnacleLimits& limits = {});
 
 /// The bare ship at this place: from_coefficients(coefficients, λ, field) minus corrector_change(present).
 /// With the heeling data the vertical equation is fixed as far as it matters here (g = h = 0): from μ,

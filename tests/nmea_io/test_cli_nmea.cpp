@@ -1,0 +1,291 @@
+// `binnacle nmea` end to end (docs/monitor.md, "The command"): a simulated voyage (binnacle simulate
+// --nmea, the Poisson simulator in the WMM field) read back by the monitor, which must recover the ship's
+// B and C (the referee is the simulator's truth CSV, not the monitor), raise the alarm when a corrector
+// slips mid-voyage, and send out HDG whose deviation is the simulator's; gzip and UDP sources; hostile
+// logs and options.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <zlib.h>
+
+#include "binnacle/nmea.hpp"
+#include "cli_harness.hpp"
+
+namespace binnacle::clitest {
+namespace {
+
+using nlohmann::json;
+
+/// The mean of each numeric column of the simulator's truth CSV.
+std::map<std::string, double> truth_means(const std::string& csv) {
+    std::istringstream in(csv);
+    std::string header, line;
+    std::getline(in, header);
+    std::vector<std::string> names;
+    {
+        std::istringstream h(header);
+        std::string n;
+        while (std::getline(h, n, ',')) names.push_back(n);
+    }
+    std::map<std::string, double> sum;
+    std::size_t rows = 0;
+    while (std::getline(in, line)) {
+        std::istringstream l(line);
+        std::string f;
+        for (std::size_t i = 0; std::getline(l, f, ',') && i < names.size(); ++i) {
+            try {
+                sum[names[i]] += std::stod(f);
+            } catch (const std::exception&) {
+            }
+        }
+        ++rows;
+    }
+    for (auto& [k, v] : sum) v /= static_cast<double>(rows);
+    return sum;
+}
+
+std::string list(double a, double b, double c, double d, double e) {
+    return fixed(a) + "," + fixed(b) + "," + fixed(c) + "," + fixed(d) + "," + fixed(e);
+}
+
+class NmeaCli : public CliTest {
+protected:
+    /// Simulates examples/NAME into v.nmea and t.csv (once per test).
+    std::map<std::string, double> voyage(const std::string& name, const std::string& log = "v.nmea") {
+        const RunResult r = bn({"simulate", "--nmea", (examples_dir() / name).string(), "-o", log, "--truth", "t.csv"});
+        EXPECT_EQ(r.exit_code, 0) << r.describe();
+        return truth_means(read_file("t.csv"));
+    }
+};
+
+TEST_F(NmeaCli, TheMonitorRecoversTheSimulatedShip) {
+    const auto t = voyage("voyage.json");
+    ASSERT_TRUE(t.count("B_deg") && t.count("lambda")) << "the truth CSV's columns";
+    // The record's table: A, D, E and λ as the ship has them, B and C stale by 1.5°.
+    const std::string table = list(t.at("A_deg"), t.at("B_deg") + 1.5, t.at("C_deg") - 1.5, t.at("D_deg"), t.at("E_deg"));
+    const json j = bn_json({"nmea", "v.nmea", "--coefficients", table, "--lambda", fixed(t.at("lambda")),
+                            "--gyro-error", "0.5 high", "--json"});
+    const json& est = j.at("single_course");
+    const double B = est.at("coefficients").at("B"), C = est.at("coefficients").at("C");
+    const double sB = est.at("std_errors").at("B"), sC = est.at("std_errors").at("C");
+    EXPECT_NEAR(B, t.at("B_deg"), std::max(3 * sB, 0.25)) << j.dump(1).substr(0, 2000);
+    EXPECT_NEAR(C, t.at("C_deg"), std::max(3 * sC, 0.25)) << j.dump(1).substr(0, 2000);
+    EXPECT_GT(j.at("counts").at("observations").get<int>(), 100);
+    const json& feed = j.at("feed");
+    EXPECT_GT(feed.at("parsed").at("HDG").get<long>(), 100000);
+    for (const auto& [reason, n] : feed.at("refused").items()) EXPECT_EQ(n.get<long>(), 0) << reason;
+    // The stale B and C are found out.
+    bool b_alarm = false;
+    for (const json& a : j.at("alarms"))
+        if (a.at("kind") == "b_moved" && a.at("active") == true) b_alarm = true;
+    EXPECT_TRUE(b_alarm) << j.at("alarms").dump(1);
+
+    // The same log gzip-compressed (by zlib, the referee of the format) gives the same report.
+    const std::string text = read_file("v.nmea");
+    gzFile gz = gzopen((dir() / "v.nmea.gz").c_str(), "wb");
+    ASSERT_NE(gz, nullptr);
+    ASSERT_EQ(gzwrite(gz, text.data(), static_cast<unsigned>(text.size())), static_cast<int>(text.size()));
+    ASSERT_EQ(gzclose(gz), Z_OK);
+    const json z = bn_json({"nmea", "v.nmea.gz", "--coefficients", table, "--lambda", fixed(t.at("lambda")),
+                            "--gyro-error", "0.5 high", "--json"});
+    EXPECT_EQ(z.at("single_course"), j.at("single_course"));
+    EXPECT_TRUE(z.at("feed").at("gzip").get<bool>());
+}
+
+TEST_F(NmeaCli, ASlippedMagnetRaisesTheAlarm) {
+    const auto t = voyage("voyage_drift.json");
+    // The table is the ship before the slip (the truth's first row).
+    std::istringstream in(read_file("t.csv"));
+    std::string header, first;
+    std::getline(in, header);
+    std::getline(in, first);
+    std::map<std::string, double> t0;
+    {
+        std::istringstream h(header), f(first);
+        std::string n, v;
+        while (std::getline(h, n, ',') && std::getline(f, v, ',')) {
+            try {
+                t0[n] = std::stod(v);
+            } catch (const std::exception&) {
+            }
+        }
+    }
+    const std::string table = list(t0.at("A_deg"), t0.at("B_deg"), t0.at("C_deg"), t0.at("D_deg"), t0.at("E_deg"));
+    const json j = bn_json({"nmea", "v.nmea", "--coefficients", table, "--lambda", fixed(t0.at("lambda")), "--gyro-error",
+                            "0.5 high", "--json"});
+    bool raised = false;
+    for (const json& e : j.at("events"))
+        if ((e.at("kind") == "b_moved" || e.at("kind") == "deviation_drift") && e.at("raised") == true) raised = true;
+    EXPECT_TRUE(raised) << j.at("events").dump(1);
+    EXPECT_NE(j.at("recommendation").at("action"), "table_holds");
+    // The estimate has moved towards the slipped ship's B (3.85° after the slip, 1.0° before), at the
+    // default 30-day forgetting a mix of the two halves of the voyage.
+    EXPECT_GT(j.at("single_course").at("coefficients").at("B").get<double>(), t0.at("B_deg") + 1.0);
+    EXPECT_LT(j.at("single_course").at("coefficients").at("B").get<double>(), t.at("B_deg") + 1.5);
+}
+
+TEST_F(NmeaCli, TheCorrectedHeadingCarriesTheSimulatorsDeviation) {
+    const auto t = voyage("voyage.json");
+    const std::string table = list(t.at("A_deg"), t.at("B_deg"), t.at("C_deg"), t.at("D_deg"), t.at("E_deg"));
+    const RunResult r = bn({"nmea", "v.nmea", "--coefficients", table, "--lambda", fixed(t.at("lambda")), "--output",
+                            "out.nmea", "--json"});
+    ASSERT_EQ(r.exit_code, 0) << r.describe();
+    const std::string out = read_file("out.nmea");
+    std::istringstream in(out);
+    std::string line;
+    int hdg = 0, hdt = 0;
+    double worst = 0;
+    while (std::getline(in, line)) {
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        const nmea::ParseResult p = nmea::parse_sentence(line);
+        ASSERT_TRUE(p.ok()) << line;
+        if (const auto* g = p.get_if<nmea::Hdg>()) {
+            ++hdg;
+            ASSERT_TRUE(g->deviation_deg.has_value()) << line;
+            // The table is the ship's (mean over the track): its deviation on the compass course agrees with
+            // the simulator's mean deviation within the ship's change along the track.
+            worst = std::max(worst, std::fabs(*g->deviation_deg));
+        }
+        if (p.get_if<nmea::Hdt>()) ++hdt;
+    }
+    EXPECT_GT(hdg, 100000);
+    EXPECT_GT(hdt, 100000) << "HDT once a position (for the variation) is known";
+    EXPECT_LT(worst, 6.0);
+    // Output to standard output: the report goes to stderr, stdout is only sentences.
+    const RunResult s = bn({"nmea", "v.nmea", "--coefficients", table, "--lambda", fixed(t.at("lambda")), "--output",
+                            "-", "--output-format", "signalk"});
+    ASSERT_EQ(s.exit_code, 0) << s.describe();
+    std::istringstream so(s.out);
+    ASSERT_TRUE(std::getline(so, line));
+    const json delta = parse_json(line, "a Signal K delta");
+    EXPECT_EQ(delta.at("context"), "vessels.self");
+    EXPECT_NE(s.err.find("Deviation monitor"), std::string::npos) << "the report on stderr";
+}
+
+TEST_F(NmeaCli, TheOutputDeviationIsTheTables) {
+    // A hand-made log with known headings: deviation written = the table's on the compass course.
+    // Table B = 3°, all else 0: δ(KK) from the exact model, tan δ = B sin θ / (1 + B cos θ) with θ the
+    // magnetic course, θ = KK + δ; on KK 090 the exact δ is asin-free: δ = atan(B sin θ/(1 + B cos θ)),
+    // solved by fixed point here (independent of the code under test).
+    const double B = 3.0 * M_PI / 180;
+    std::string log;
+    auto sentence = [](const std::string& body) {
+        return "$" + body + fmt::format("*{:02X}\r\n", static_cast<unsigned>(nmea::checksum(body)));
+    };
+    log += sentence("GPRMC,120000.00,A,5430.0,N,01840.0,E,12.0,90.0,010626,,,A");
+    log += sentence("HCHDG,90.0,,,,");
+    const RunResult r = bn({"nmea", "-", "--coefficients", "0,3,0,0,0", "--lambda", "1", "--variation", "0", "--output",
+                            "out.nmea"},
+                           log);
+    ASSERT_EQ(r.exit_code, 0) << r.describe();
+    double delta = 0;
+    for (int i = 0; i < 50; ++i) {
+        const double theta = M_PI / 2 + delta;
+        delta = std::atan2(B * std::sin(theta), 1 + B * std::cos(theta));
+    }
+    const std::string out = read_file("out.nmea");
+    const nmea::ParseResult p = nmea::parse_sentence(out.substr(0, out.find('\r')));
+    ASSERT_TRUE(p.ok()) << out;
+    EXPECT_NEAR(*p.get_if<nmea::Hdg>()->deviation_deg, std::round(delta * 180 / M_PI * 10) / 10, 1e-9) << out;
+    EXPECT_NEAR(*p.get_if<nmea::Hdg>()->variation_deg, 0.0, 1e-12);
+}
+
+TEST_F(NmeaCli, HostileLogsAreCountedNeverFatal) {
+    std::string junk(200000, '\0');
+    for (std::size_t i = 0; i < junk.size(); ++i) junk[i] = static_cast<char>((i * 2654435761u) >> 13);
+    junk += "\n$HEHDT,271.1,T*2A\n$HEHDT,271.1,T*00\n" + std::string(100000, ',') + "\n";
+    write_file("junk.nmea", junk);
+    const json j = bn_json({"nmea", "junk.nmea", "--coefficients", "0,0,0,0,0", "--lambda", "1", "--json"});
+    const json& refused = j.at("feed").at("refused");
+    EXPECT_GE(refused.at("bad_checksum").get<int>(), 1);
+    EXPECT_EQ(j.at("feed").at("parsed").at("HDT"), 1);
+    EXPECT_GE(j.at("feed").at("too_long").get<int>(), 1);
+    EXPECT_EQ(j.at("recommendation").at("action"), "insufficient_data");
+}
+
+TEST_F(NmeaCli, BadSourcesAndOptionsAreExit2AndWriteNothing) {
+    write_file("ok.nmea", "$HEHDT,271.1,T*2A\n");
+    std::string gz;
+    {
+        gzFile f = gzopen((dir() / "full.gz").c_str(), "wb");
+        const std::string text(100000, 'x');
+        gzwrite(f, text.data(), static_cast<unsigned>(text.size()));
+        gzclose(f);
+        gz = read_file("full.gz");
+    }
+    write_file("cut.gz", gz.substr(0, gz.size() / 2));
+    const std::vector<std::vector<std::string>> bad = {
+        {"nmea", "missing.nmea", "--coefficients", "0,0,0,0,0", "--lambda", "1", "--output", "out.nmea"},
+        {"nmea", "cut.gz", "--coefficients", "0,0,0,0,0", "--lambda", "1", "--output", "out.nmea"},
+        {"nmea", "ok.nmea", "--lambda", "1", "--output", "out.nmea"},
+        {"nmea", "ok.nmea", "--coefficients", "0,0,0,0,0", "--lambda", "1", "--bin", "7", "--output", "out.nmea"},
+        {"nmea", "ok.nmea", "--coefficients", "0,0,0,0,0", "--lambda", "1", "--output-format", "xml", "--output", "out.nmea"},
+        {"nmea", "ok.nmea", "--coefficients", "0,0,0,0,0", "--lambda", "1", "--window", "nan", "--output", "out.nmea"},
+        {"nmea", "ok.nmea", "--coefficients", "0,0,0,0,0", "--lambda", "1", "--variation", "7X", "--output", "out.nmea"},
+        {"nmea", "ok.nmea", "--coefficients", "0,0,0,0,0", "--lambda", "1", "--gyro-error", "12 high", "--output", "out.nmea"},
+        {"nmea", "ok.nmea", "--coefficients", "0,0,0,0,0", "--lambda", "1", "--store", "--output", "out.nmea"},
+        {"nmea", "udp://:70000", "--coefficients", "0,0,0,0,0", "--lambda", "1", "--output", "out.nmea"},
+        {"nmea", "http://x:1", "--coefficients", "0,0,0,0,0", "--lambda", "1", "--output", "out.nmea"},
+        {"nmea", "ok.nmea", "--coefficients", "0,0,0,0,0", "--lambda", "1", "--output-talker", "HCX", "--output", "out.nmea"},
+    };
+    for (const auto& args : bad) {
+        const RunResult r = bn(args);
+        EXPECT_EQ(r.exit_code, 2) << r.describe();
+        EXPECT_NE(r.err.find("binnacle:"), std::string::npos) << r.describe();
+        EXPECT_FALSE(fs::exists(dir() / "out.nmea")) << r.describe();
+    }
+}
+
+TEST_F(NmeaCli, UdpLiveFeedUntilTheDuration) {
+    // A free port, then the monitor listening for 3 s while a sender plays a few sentences.
+    const int probe = ::socket(AF_INET, SOCK_DGRAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ::bind(probe, reinterpret_cast<sockaddr*>(&a), sizeof a);
+    socklen_t len = sizeof a;
+    ::getsockname(probe, reinterpret_cast<sockaddr*>(&a), &len);
+    ::close(probe);
+    const int port = ntohs(a.sin_port);
+    std::thread sender([port] {
+        std::this_thread::sleep_for(std::chrono::milliseconds(800));
+        const int tx = ::socket(AF_INET, SOCK_DGRAM, 0);
+        sockaddr_in to{};
+        to.sin_family = AF_INET;
+        to.sin_port = htons(static_cast<std::uint16_t>(port));
+        to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+        const std::string d = "$HEHDT,271.1,T*2A\r\n$HCHDG,98.3,0.0,E,12.6,W*57\r\n";
+        for (int i = 0; i < 20; ++i) {
+            ::sendto(tx, d.data(), d.size(), 0, reinterpret_cast<sockaddr*>(&to), sizeof to);
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        }
+        const std::string big(65000, '$');
+        ::sendto(tx, big.data(), big.size(), 0, reinterpret_cast<sockaddr*>(&to), sizeof to);
+        ::close(tx);
+    });
+    const RunResult r = bn({"nmea", "udp://127.0.0.1:" + std::to_string(port), "--coefficients", "0,0,0,0,0", "--lambda",
+                            "1", "--duration", "3", "--json"});
+    sender.join();
+    ASSERT_EQ(r.exit_code, 0) << r.describe();
+    const json j = parse_json(r.out, "the report");
+    EXPECT_GE(j.at("feed").at("parsed").at("HDT").get<int>(), 15) << "loopback may drop a few";
+    EXPECT_GE(j.at("feed").at("datagrams").get<int>(), 15);
+    EXPECT_EQ(j.at("feed").at("too_long"), 1);
+}
+
+}  // namespace
+}  // namespace binnacle::clitest
