@@ -17,6 +17,21 @@ add_executable(binnacle_tests
 target_link_libraries(binnacle_tests PRIVATE binnacle GTest::gtest GTest::gtest_main binnacle_warnings)
 gtest_discover_tests(binnacle_tests DISCOVERY_TIMEOUT 60)
 
+# binnacle_cli_test_suite(NAME LABEL TIMEOUT SOURCE...): a GoogleTest executable whose tests may also run
+# the binnacle executable through tests/cli/cli_harness.hpp (which it is linked with and built after).
+function(binnacle_cli_test_suite name label timeout)
+  add_executable(${name} ${ARGN} ${PROJECT_SOURCE_DIR}/tests/cli/cli_harness.cpp)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(${name} PRIVATE
+    binnacle GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json binnacle_warnings)
+  target_compile_definitions(${name} PRIVATE
+    BINNACLE_EXE="$<TARGET_FILE:binnacle_cli>"
+    BINNACLE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+    BINNACLE_WMM_DATA_DIR="${PROJECT_SOURCE_DIR}/data/wmm")
+  add_dependencies(${name} binnacle_cli)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label} TIMEOUT ${timeout})
+endfunction()
+
 # End-to-end tests of the binnacle CLI (contracts, exit codes, hostile input).
 add_subdirectory(cli)
 
