@@ -167,6 +167,14 @@ private:
     bool stale_ = true;
 };
 
+/// True when the file starts with SQLite's header ("SQLite format 3\0").
+bool is_sqlite_file(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    char head[16] = {};
+    in.read(head, sizeof head);
+    return in.gcount() == 16 && std::memcmp(head, "SQLite format 3", 16) == 0;
+}
+
 ordered_json feed_json(const nmea::ParseStats& p, const nmea::SourceStats& s, std::uint64_t untimed,
                        const nmea::SourceSpec& spec) {
     ordered_json j;
@@ -243,6 +251,21 @@ int run_nmea(NmeaCliOptions& o) {
         throw InputError("the output format is nmea or signalk", o.output_format, 0, "--output-format");
     if (o.output_talker.size() != 2) throw InputError("a talker is two characters, e.g. HC", o.output_talker, 0, "--output-talker");
 
+    // --record is either the compass record itself (an SQLite file) or the JSON of `binnacle analyze --json`.
+    if (!o.table.record.empty() && o.table.record != "-" && is_sqlite_file(o.table.record)) {
+        if (!o.db.empty() && o.db != o.table.record)
+            throw InputError("give the compass record once (--record or --db)", o.table.record, 0, "--record");
+        o.db = o.table.record;
+        o.table.record.clear();
+        if (o.vessel.empty()) {
+            const Record r(o.db, Record::Mode::read_only);
+            const std::vector<Vessel> vs = r.vessels();
+            if (vs.size() != 1)
+                throw InputError(fmt::format("the record holds {} vessels: say which with --vessel", vs.size()), o.db, 0,
+                                 "--vessel");
+            o.vessel = fmt::format("#{}", vs.front().id);
+        }
+    }
     // The table: the record's latest full adjustment, or the coefficients given.
     std::optional<RecordTable> rt;
     CompassTable table;
@@ -397,6 +420,10 @@ Runner add_nmea(CLI::App& app) {
                     "udp://[ADDRESS]:PORT (listen; 10110 by default) or tcp://HOST:PORT")
         ->required();
     o->table.add_to(*cmd, false);
+    cmd->get_option("--record")
+        ->description("the compass record (an SQLite file; the table from its vessel's latest full adjustment, "
+                      "--vessel when it holds several), or instead of --coefficients/--lambda the JSON of "
+                      "binnacle analyze --json");
     auto* vessel = cmd->add_option("--vessel", o->vessel, "the table from this vessel's latest full adjustment in the record");
     cmd->add_option("--compass", o->compass, "with --vessel: the compass (default: the standard one)")->needs(vessel);
     cmd->add_option("--db", o->db, "the compass record (default $BINNACLE_DB or ~/.local/share/binnacle/record.db)");
@@ -446,6 +473,7 @@ Runner add_nmea(CLI::App& app) {
     cmd->add_flag("--json", o->json, "the report as JSON");
     describe(*cmd,
              "  binnacle nmea voyage.nmea.gz --coefficients 0.3,1.0,-1.1,1.3,0.4 --lambda 0.92\n"
+             "  binnacle nmea voyage.nmea --record ~/.local/share/binnacle/record.db --json   # its one vessel\n"
              "  binnacle nmea udp://:10110 --vessel 9074729 --output udp://192.168.1.255:10111 --report-every 600\n"
              "  binnacle simulate --nmea examples/voyage.json | binnacle nmea - --coefficients 0.3,1.0,-1.1,1.3,0.4 "
              "--lambda 0.92 --json\n"

@@ -138,6 +138,27 @@ TEST_F(NmeaCli, ASlippedMagnetRaisesTheAlarm) {
     EXPECT_LT(j.at("single_course").at("coefficients").at("B").get<double>(), t.at("B_deg") + 1.5);
 }
 
+TEST_F(NmeaCli, TheRecordGivesTheTableAndKeepsTheEstimate) {
+    voyage("voyage.json");
+    const std::string db = (dir() / "r.db").string();
+    ASSERT_EQ(bn({"vessel", "add", "--name", "Example", "--imo", "9074729", "--db", db}).exit_code, 0);
+    ASSERT_EQ(bn({"compass", "add", "--vessel", "9074729", "--db", db}).exit_code, 0);
+    const RunResult sw = bn({"swing", "record", (examples_dir() / "swing.csv").string(), "--vessel", "9074729",
+                             "--date", "2026-05-01", "--db", db});
+    ASSERT_EQ(sw.exit_code, 0) << sw.describe();
+    // --record takes the record itself (its one vessel), --store keeps the estimate as an actualization.
+    const json j = bn_json({"nmea", "v.nmea", "--record", db, "--gyro-error", "0.5 high", "--store", "--json"});
+    ASSERT_TRUE(j.contains("stored_actualization")) << j.dump(1).substr(0, 1500);
+    const RunResult h = bn({"history", "--vessel", "9074729", "--db", db, "--json"});
+    ASSERT_EQ(h.exit_code, 0) << h.describe();
+    EXPECT_NE(h.out.find("\"actualization\""), std::string::npos) << h.out.substr(0, 3000);
+    // A record with two vessels needs --vessel.
+    ASSERT_EQ(bn({"vessel", "add", "--name", "Second", "--db", db}).exit_code, 0);
+    const RunResult two = bn({"nmea", "v.nmea", "--record", db});
+    EXPECT_EQ(two.exit_code, 2) << two.describe();
+    EXPECT_NE(two.err.find("--vessel"), std::string::npos) << two.err;
+}
+
 TEST_F(NmeaCli, TheCorrectedHeadingCarriesTheSimulatorsDeviation) {
     const auto t = voyage("voyage.json");
     const std::string table = list(t.at("A_deg"), t.at("B_deg"), t.at("C_deg"), t.at("D_deg"), t.at("E_deg"));
