@@ -1,7 +1,7 @@
 # Google Benchmark programs (see docs/performance.md).
 find_package(benchmark REQUIRED)
 
-add_executable(binnacle_bench bench_model.cpp bench_single_course.cpp bench_nmea.cpp)
+add_executable(binnacle_bench bench_model.cpp bench_single_course.cpp bench_nmea.cpp bench_monitor.cpp)
 target_link_libraries(binnacle_bench PRIVATE binnacle benchmark::benchmark_main binnacle_warnings)
 
 # The NMEA benchmark's mixed log, written to a file for bench/pynmea2_parse.py (bench/nmea_vs_pynmea2):
