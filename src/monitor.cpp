@@ -283,6 +283,9 @@ DeviationMonitor::DeviationMonitor(const CompassTable& table, MonitorOptions opt
     need(std::isfinite(o.half_life_s), "half_life_s must be finite");
     need(std::isfinite(o.prior_observations) && o.prior_observations > 0, "prior_observations must be positive");
     need(std::isfinite(o.sigma0_deg) && o.sigma0_deg > 0, "sigma0_deg must be positive");
+    need(std::isfinite(o.magnetometer_unit_nT) && o.magnetometer_unit_nT > 0, "magnetometer_unit_nT must be positive");
+    need(std::isfinite(o.hk_ratio_sd) && o.hk_ratio_sd > 0 && o.hk_ratio_sd <= 1, "hk_ratio_sd must be in (0, 1]");
+    need(o.min_magnetometer_samples >= 1, "min_magnetometer_samples must be at least 1");
     need(std::isfinite(o.gyro_error_deg) && std::abs(o.gyro_error_deg) <= 10, "gyro_error_deg must be within 10 degrees");
     need(std::isfinite(o.fixed_variation_deg) && std::abs(o.fixed_variation_deg) <= 180, "fixed_variation_deg must be within 180");
     need(std::isfinite(o.drift_limit_deg) && o.drift_limit_deg > 0 && std::isfinite(o.deviation_limit_deg) &&
@@ -402,6 +405,17 @@ void DeviationMonitor::feed(double time_s, const nmea::Sentence& sentence) {
             last_date_ = *zda->date;
             used = true;
         }
+    } else if (const auto* xdr = std::get_if<nmea::Xdr>(&sentence)) {
+        const nmea::XdrMagnetometer m = nmea::magnetometer(*xdr);
+        if (options_.use_magnetometer && m.x && m.y) {
+            const double h = std::hypot(*m.x, *m.y) * options_.magnetometer_unit_nT;
+            if (std::isfinite(h) && h > 0) {
+                if (window_.active) window_.hk.push_back({t, h});
+                used = true;
+            } else {
+                invalid = true;
+            }
+        }
     }
     if (used)
         ++counts_.used;
@@ -454,6 +468,7 @@ void DeviationMonitor::add_pair(const Sample& s) {
         window_.samples.clear();
         window_.rot.clear();
         window_.speed.clear();
+        window_.hk.clear();
         if (last_speed_ && s.t - last_speed_->t <= options_.max_fix_age_s) window_.speed.push_back(*last_speed_);
         window_.samples.push_back(s);
         window_.active = true;
@@ -539,6 +554,23 @@ void DeviationMonitor::close_window() {
     }
     double variation = 0;
     std::string variation_label;
+    // H_k/H: the magnetometer's mean horizontal field over the model's H at the position and date.
+    std::optional<double> hk_ratio;
+    if (o.use_magnetometer && static_cast<int>(window_.hk.size()) >= std::max(1, o.min_magnetometer_samples) && lat &&
+        last_date_ && o.model && !o.variation_function) {
+        double sum = 0;
+        for (const auto& h : window_.hk) sum += h.value;
+        try {
+            const double H = o.model->field(*lat, *lon, 0.0, decimal_year(*last_date_)).H;
+            if (H > 0) hk_ratio = sum / static_cast<double>(window_.hk.size()) / H;
+        } catch (const std::exception&) {
+            hk_ratio.reset();
+        }
+        if (hk_ratio && !(*hk_ratio >= 0.2 && *hk_ratio <= 3.0)) {
+            ++counts_.hk_implausible;
+            hk_ratio.reset();
+        }
+    }
     switch (o.variation_source) {
         case VariationSource::model: {
             if (!lat) return reject(RejectReason::no_position);
@@ -628,6 +660,7 @@ void DeviationMonitor::close_window() {
     obs.longitude_deg = lon;
     obs.variation_deg = variation;
     obs.variation_source = o.variation_source;
+    obs.hk_ratio = hk_ratio;
     std::string src = compass_label_;
     src.append("/").append(true_label_).append(", ").append(variation_label);
     obs.source = std::move(src);
@@ -689,6 +722,7 @@ void DeviationMonitor::add_observation(const MonitorObservation& observation) {
 
     update_estimates(o);
     ++counts_.observations;
+    if (o.hk_ratio) ++counts_.hk_observations;
     observations_.push_back(o);
     while (observations_.size() > options_.kept_observations) observations_.pop_front();
     last_observation_ = o;
@@ -712,6 +746,15 @@ void DeviationMonitor::update_estimates(const MonitorObservation& o) {
         const double g = std::max(equation1_slope(bc_estimate_, kk, d), 0.1);
         const double delta1 = std::sin(d) - t.A * std::cos(d) - t.D * std::sin(t2) - t.E * std::cos(t2);
         bc_.add({std::sin(kk) / g, std::cos(kk) / g}, delta1 / g);
+        if (o.hk_ratio) {
+            // The seed's eq. (6): B cos KK − C sin KK = Δ₂ = H_k/(λH) − cos δ − A sin δ − D cos(2KK+δ)
+            // + E sin(2KK+δ), exact; its noise is about hk_ratio_sd (relative), so the row is weighted
+            // σ₀/hk_ratio_sd to stand beside the eq. (3) rows (noise ≈ σ₀ in radians of δ).
+            const double f = deg_to_rad(options_.sigma0_deg) / options_.hk_ratio_sd;
+            const double delta2 =
+                *o.hk_ratio / table_.lambda - std::cos(d) - t.A * std::sin(d) - t.D * std::cos(t2) + t.E * std::sin(t2);
+            bc_.add({f * std::cos(kk), -f * std::sin(kk)}, f * delta2);
+        }
         bc_estimate_ = solve_bc(bc_, table_, options_.prior_observations, deg_to_rad(options_.sigma0_deg)).c;
     }
 }
@@ -1019,6 +1062,7 @@ json observation_object(const MonitorObservation& o) {
             {"longitude", opt(o.longitude_deg)},
             {"variation", o.variation_deg},
             {"variation_source", to_string(o.variation_source)},
+            {"hk_ratio", opt(o.hk_ratio)},
             {"source", o.source}};
 }
 
@@ -1095,6 +1139,8 @@ std::string monitor_report_json(const MonitorReport& r, int indent) {
                    {"invalid", r.counts.invalid},     {"out_of_order", r.counts.out_of_order},
                    {"bad_time", r.counts.bad_time},   {"pairs", r.counts.pairs},     {"unpaired", r.counts.unpaired},
                    {"windows", r.counts.windows},     {"observations", r.counts.observations},
+                   {"hk_observations", r.counts.hk_observations},
+                   {"hk_implausible", r.counts.hk_implausible},
                    {"rejected", rejected}};
     j["last_observation"] = r.last_observation ? observation_object(*r.last_observation) : json(nullptr);
     return j.dump(indent);
@@ -1160,6 +1206,15 @@ std::string monitor_report_text(const MonitorReport& r) {
                            "({} unpaired), {} windows: {} observations, rejected: {}\n",
                            c.sentences, c.used, c.ignored, c.invalid, c.out_of_order, c.pairs, c.unpaired, c.windows,
                            c.observations, rej.empty() ? std::string("none") : rej));
+    if (c.hk_implausible)
+        out.append(fmt::format("The magnetometer's H_k/H was implausible (outside 0.2–3) in {} windows and was not "
+                               "used: check its unit (--magnetometer-unit, 100 for milligauss) and that it sits at "
+                               "the compass\n",
+                               c.hk_implausible));
+    if (c.hk_observations)
+        out.append(fmt::format("H_k/H from the magnetometer on {} of the observations: B and C from the seed's eqs. "
+                               "(3) and (6) with the table's λ {:.4f}\n",
+                               c.hk_observations, r.table.lambda));
     return out;
 }
 

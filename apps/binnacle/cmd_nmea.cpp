@@ -55,6 +55,8 @@ struct NmeaCliOptions {
     std::string gyro_error;
     std::string compass_talker, true_talker;
     bool hdm_uncorrected = false;
+    bool no_magnetometer = false;
+    double magnetometer_unit_nT = 1, hk_ratio_sd = 0.01;
     double window_s = 60, max_rot = 5, max_heading_sd = 1.5, min_speed = 4, bin_deg = 10, half_life_days = 30;
     double drift_limit = 1, limit = 3, coefficient_limit = 1;
     int min_observations = 10;
@@ -231,6 +233,9 @@ MonitorOptions monitor_options(const NmeaCliOptions& o) {
     m.compass_talker = o.compass_talker;
     m.true_heading_talker = o.true_talker;
     m.hdm_is_uncorrected = o.hdm_uncorrected;
+    m.use_magnetometer = !o.no_magnetometer;
+    m.magnetometer_unit_nT = o.magnetometer_unit_nT;
+    m.hk_ratio_sd = o.hk_ratio_sd;
     if (!o.gyro_error.empty()) m.gyro_error_deg = with_option("--gyro-error", [&] { return parse_gyro_error(o.gyro_error); });
     if (names_wmm(o.variation)) {
         m.variation_source = VariationSource::model;
@@ -437,6 +442,15 @@ Runner add_nmea(CLI::App& app) {
     cmd->add_option("--compass-talker", o->compass_talker, "use only this talker's HDG/HDM as the compass (e.g. HC)");
     cmd->add_option("--true-talker", o->true_talker, "use only this talker's HDT/THS as the true heading (e.g. HE)");
     cmd->add_flag("--hdm-uncorrected", o->hdm_uncorrected, "the compass sends its uncorrected heading as HDM");
+    cmd->add_option("--magnetometer-unit", o->magnetometer_unit_nT,
+                    "nT per unit of the XDR magnetometer's MAGX/MAGY (1 for nT, 100 for milligauss as the HMR3000 "
+                    "sends): its H_k/H lets one course fix both B and C")
+        ->check(finite_range(1e-6, 1e6))
+        ->capture_default_str();
+    cmd->add_option("--hk-ratio-sd", o->hk_ratio_sd, "relative standard error of one window's H_k/H from the magnetometer")
+        ->check(finite_range(1e-4, 1.0))
+        ->capture_default_str();
+    cmd->add_flag("--no-magnetometer", o->no_magnetometer, "ignore XDR magnetometer readings (the λ-free estimate only)");
     cmd->add_option("--window", o->window_s, "seconds averaged into one observation")->check(finite_range(5, 3600))->capture_default_str();
     cmd->add_option("--max-rot", o->max_rot, "steady: |rate of turn| at most, °/min")->check(finite_range(0.1, 100))->capture_default_str();
     cmd->add_option("--max-heading-sd", o->max_heading_sd, "steady: standard deviation of the heading at most, °")

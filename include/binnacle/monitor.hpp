@@ -108,6 +108,19 @@ struct MonitorOptions {
     /// Observations needed before any alarm or recommendation (a fresh monitor says "insufficient data").
     int min_observations = 10;
 
+    // --- The directive force: the seed's second equation ---------------------------------------------
+    /// H_k/H from a magnetometer at the compass (XDR MAGX forward, MAGY starboard, in the level frame, as
+    /// nmea.hpp's XdrMagnetometer): the horizontal field there, averaged over the window, over the
+    /// Earth's H from the model at the GNSS position. With it, one course fixes both B and C — the seed's
+    /// eqs. (3) and (6) with the table's λ — instead of the λ-free eq. (3) alone. Off, or without XDR
+    /// MAGX/MAGY, or with a VariationFunction (it gives no H): λ-free only.
+    bool use_magnetometer = true;
+    double magnetometer_unit_nT = 1.0;  ///< nT per unit of the XDR values (1: nT; 100: milligauss, the HMR3000's)
+    /// Relative standard error of one window's H_k/H (the magnetometer's calibration and siting, the model's
+    /// H): the eq. (6) row is weighted σ₀/hk_ratio_sd against the eq. (3) rows.
+    double hk_ratio_sd = 0.01;
+    int min_magnetometer_samples = 3;   ///< readings a window needs for its H_k/H
+
     /// Observations kept in memory for observations() (the oldest dropped first); counts are kept in full.
     std::size_t kept_observations = 10000;
 };
@@ -129,6 +142,10 @@ struct MonitorObservation {
     double variation_deg = 0;
     VariationSource variation_source = VariationSource::model;
     std::string source;              ///< e.g. "HCHDG/HEHDT, variation WMM"
+    /// H_k/H over the window: the magnetometer's mean horizontal field over the model's H (dimensionless),
+    /// when MonitorOptions::use_magnetometer and the window had the readings; the single-course estimate
+    /// then also uses the seed's eq. (6) with the table's λ.
+    std::optional<double> hk_ratio;
 };
 
 /// Why a window was not made into an observation.
@@ -159,6 +176,10 @@ struct MonitorCounts {
     std::uint64_t unpaired = 0;       ///< compass headings with no true heading within max_pair_gap_s
     std::uint64_t windows = 0;        ///< windows closed (observations + rejected)
     std::uint64_t observations = 0;
+    std::uint64_t hk_observations = 0;  ///< observations with H_k/H (the magnetometer)
+    /// Windows whose H_k/H came out outside [0.2, 3] — no compass works there, so the magnetometer's unit
+    /// (magnetometer_unit_nT) or siting is wrong: the ratio is not used.
+    std::uint64_t hk_implausible = 0;
     std::array<std::uint64_t, reject_reason_count> rejected{};
     std::uint64_t rejected_count(RejectReason r) const noexcept { return rejected[static_cast<std::size_t>(r)]; }
 };
@@ -295,6 +316,7 @@ private:
         std::vector<Sample> samples;
         std::vector<Timed> rot;
         std::vector<Timed> speed;
+        std::vector<Timed> hk;  ///< the magnetometer's horizontal field, nT
         bool active = false;
     };
     struct Position {

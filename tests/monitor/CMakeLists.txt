@@ -4,6 +4,7 @@ add_executable(binnacle_monitor_tests
   test_monitor_observations.cpp
   test_monitor_estimation.cpp
   test_monitor_alarms.cpp
+  test_monitor_directive_force.cpp
 )
 target_include_directories(binnacle_monitor_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(binnacle_monitor_tests PRIVATE
