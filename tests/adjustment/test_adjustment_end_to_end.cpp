@@ -14,6 +14,7 @@
 #include "binnacle/heel.hpp"
 #include "binnacle/simulated_adjuster.hpp"
 #include "binnacle/table.hpp"
+#include "test_scale.hpp"
 
 namespace binnacle {
 namespace {
@@ -76,7 +77,7 @@ TEST(SimulatedAdjustment, AnIdealAdjusterLeavesOnlyAAndE) {
     std::mt19937_64 rng(2);
     SimulatedAdjusterOptions ideal;
     ideal.reading_sd_deg = ideal.setting_sd_deg = ideal.vfi_sd = 0;
-    for (int i = 0; i < 30; ++i) {
+    for (int i = 0; i < testing_scale::trials(30, 6); ++i) {
         const Case c = large_ship(rng);
         AdjustOptions o;
         o.lambda = c.ship.horizontal.lambda();
@@ -113,7 +114,7 @@ TEST(SimulatedAdjustment, WithNoiseTheResidualsAreWithinTheRegistersLimit) {
     noisy.vfi_sd = 0.005;
     ideal.reading_sd_deg = ideal.setting_sd_deg = ideal.vfi_sd = 0;
     double worst = 0, worst_excess = 0;
-    for (int i = 0; i < 60; ++i) {
+    for (int i = 0; i < testing_scale::trials(60, 10); ++i) {
         const Case c = large_ship(rng, i % 10 == 9);
         AdjustOptions o;
         o.lambda = c.ship.horizontal.lambda() * (1 + 0.03 * ((i % 3) - 1));
@@ -145,7 +146,7 @@ TEST(SimulatedAdjustment, ASecondRoundFromTheEstimateRepairsAHurriedFirst) {
     rough.reading_sd_deg = 0.3;
     rough.setting_sd_deg = 1.0;
     double sum1 = 0, sum2 = 0;
-    const int n = 30;
+    const int n = testing_scale::trials(30, 8);
     auto bcd = [](const Coefficients& k) { return rad_to_deg(std::hypot(k.B, k.C, k.D)); };
     for (int i = 0; i < n; ++i) {
         const Case c = large_ship(rng);
@@ -184,7 +185,7 @@ TEST(SimulatedAdjustment, TheStatedStandardErrorsHold) {
     noisy.reading_sd_deg = 0.3;
     noisy.setting_sd_deg = 0.0;  // the session's σ covers the reading; the setting error is its τ prior
     int within = 0, total = 0;
-    for (int i = 0; i < 150; ++i) {
+    for (int i = 0; i < testing_scale::trials(150, 40); ++i) {
         const Case c = large_ship(rng);
         AdjustOptions o;
         o.lambda = c.ship.horizontal.lambda();
@@ -200,8 +201,9 @@ TEST(SimulatedAdjustment, TheStatedStandardErrorsHold) {
         }
     }
     const double rate = static_cast<double>(within) / total;
-    EXPECT_GT(rate, 0.90) << rate;
-    EXPECT_LT(rate, 0.99) << rate;
+    // 95 % expected: 450 samples bound it to 90–99 %; the 120 of a sanitizer build to 85–100 %.
+    EXPECT_GT(rate, testing_scale::reduced ? 0.85 : 0.90) << rate;
+    EXPECT_LT(rate, testing_scale::reduced ? 1.0001 : 0.99) << rate;
 }
 
 TEST(SimulatedAdjustment, ASlippedCorrectorIsCaught) {

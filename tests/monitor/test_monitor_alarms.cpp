@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "test_scale.hpp"
 #include "binnacle/error.hpp"
 #include "binnacle/model.hpp"
 #include "binnacle/monitor.hpp"
@@ -113,7 +114,7 @@ TEST(MonitorAlarms, NoAlarmOnAnUnchangedShip) {
     // 20 voyages of 24 h on four courses (default forgetting): not one alarm event.
     int events = 0, runs = 0;
     double worst_drift = 0;
-    for (std::uint64_t seed = 300; seed < 320; ++seed) {
+    for (std::uint64_t seed = 300; seed < 300 + static_cast<std::uint64_t>(testing_scale::trials(20, 4)); ++seed) {
         VoyageSetup s = setup(seed);
         Voyage v(s);
         DeviationMonitor m({truth, lambda}, options(30 * 24));

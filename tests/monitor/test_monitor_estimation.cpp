@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "test_scale.hpp"
 #include "binnacle/monitor.hpp"
 #include "voyage.hpp"
 
@@ -115,7 +116,7 @@ TEST(MonitorEstimation, MonteCarloStandardErrorsCoverTheTruth) {
     table.coefficients.B = deg_to_rad(1.0);
     table.coefficients.C = deg_to_rad(-0.5);
     int within = 0, total = 0, within_full = 0, total_full = 0;
-    for (std::uint64_t seed = 100; seed < 200; ++seed) {
+    for (std::uint64_t seed = 100; seed < 100 + static_cast<std::uint64_t>(testing_scale::trials(100, 25)); ++seed) {
         const VoyageRun r = sail(ship, table, {20, 80, 140, 200, 260, 320}, 1800, seed);
         const auto& bc = r.report.single_course;
         for (const auto& [est, se, tru] : {std::tuple{bc.coefficients.B, bc.std_errors.B, r.truth.B},
@@ -136,10 +137,11 @@ TEST(MonitorEstimation, MonteCarloStandardErrorsCoverTheTruth) {
     RecordProperty("full_within_2se", std::to_string(rate_full));
     std::printf("within 2 SE: single-course B, C %.3f (%d), full A-E %.3f (%d)\n", rate, total, rate_full, total_full);
     // 95.4 % expected; binomial SD ≈ 1.5 % for 200, ≈ 0.9 % for 500 (correlated within a run).
-    EXPECT_GE(rate, 0.90);
-    EXPECT_LE(rate, 0.99);
-    EXPECT_GE(rate_full, 0.91);
-    EXPECT_LE(rate_full, 0.99);
+    // A sanitizer build's 25 voyages (50 and 125 samples) bound the rates more loosely.
+    EXPECT_GE(rate, testing_scale::reduced ? 0.84 : 0.90);
+    EXPECT_LE(rate, testing_scale::reduced ? 1.0 : 0.99);
+    EXPECT_GE(rate_full, testing_scale::reduced ? 0.86 : 0.91);
+    EXPECT_LE(rate_full, testing_scale::reduced ? 1.0 : 0.99);
 }
 
 TEST(MonitorEstimation, ExternalObservationsFeedTheSameEstimator) {

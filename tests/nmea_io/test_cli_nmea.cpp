@@ -24,6 +24,7 @@
 
 #include "binnacle/nmea.hpp"
 #include "cli_harness.hpp"
+#include "test_scale.hpp"
 
 namespace binnacle::clitest {
 namespace {
@@ -65,8 +66,13 @@ std::string list(double a, double b, double c, double d, double e) {
 class NmeaCli : public CliTest {
 protected:
     /// Simulates examples/NAME into v.nmea and t.csv (once per test).
+    /// A sanitizer (Debug) build samples the compass at 2 Hz instead of 10 (a fifth of the lines).
     std::map<std::string, double> voyage(const std::string& name, const std::string& log = "v.nmea") {
-        const RunResult r = bn({"simulate", "--nmea", (examples_dir() / name).string(), "-o", log, "--truth", "t.csv"});
+        json spec = parse_json(slurp(examples_dir() / name), name);
+        spec["ship"] = (examples_dir() / spec.at("ship").get<std::string>()).string();
+        if (testing_scale::reduced) spec["sensors"]["compass"]["rate_hz"] = 2;
+        write_file("voyage.json", spec.dump());
+        const RunResult r = bn({"simulate", "--nmea", "voyage.json", "-o", log, "--truth", "t.csv"});
         EXPECT_EQ(r.exit_code, 0) << r.describe();
         return truth_means(read_file("t.csv"));
     }
@@ -86,7 +92,7 @@ TEST_F(NmeaCli, TheMonitorRecoversTheSimulatedShip) {
     EXPECT_NEAR(C, t.at("C_deg"), std::max(3 * sC, 0.25)) << j.dump(1).substr(0, 2000);
     EXPECT_GT(j.at("counts").at("observations").get<int>(), 100);
     const json& feed = j.at("feed");
-    EXPECT_GT(feed.at("parsed").at("HDG").get<long>(), 100000);
+    EXPECT_GT(feed.at("parsed").at("HDG").get<long>(), testing_scale::trials(100000, 20000));
     for (const auto& [reason, n] : feed.at("refused").items()) EXPECT_EQ(n.get<long>(), 0) << reason;
     // The stale B and C are found out.
     bool b_alarm = false;
@@ -183,8 +189,8 @@ TEST_F(NmeaCli, TheCorrectedHeadingCarriesTheSimulatorsDeviation) {
         }
         if (p.get_if<nmea::Hdt>()) ++hdt;
     }
-    EXPECT_GT(hdg, 100000);
-    EXPECT_GT(hdt, 100000) << "HDT once a position (for the variation) is known";
+    EXPECT_GT(hdg, testing_scale::trials(100000, 20000));
+    EXPECT_GT(hdt, testing_scale::trials(100000, 20000)) << "HDT once a position (for the variation) is known";
     EXPECT_LT(worst, 6.0);
     // Output to standard output: the report goes to stderr, stdout is only sentences.
     const RunResult s = bn({"nmea", "v.nmea", "--coefficients", table, "--lambda", fixed(t.at("lambda")), "--output",
