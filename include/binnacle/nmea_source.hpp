@@ -113,9 +113,10 @@ struct Gga;
 /// until its first GNSS sentence: lines before it get none (and are counted by the caller).
 class LogClock {
 public:
-    /// The time for a line, before its sentence is known.
+    /// The time for a line: its time stamp, else the receive time, else the GNSS clock (observe() first).
     std::optional<double> time_of(const TimestampedLine& line, std::optional<double> received_s) noexcept;
-    /// Tells the clock about a GNSS sentence (call it for every RMC, ZDA, GGA parsed, after time_of).
+    /// Tells the clock about a GNSS sentence (call it for every RMC, ZDA, GGA parsed, before time_of, so that
+    /// the GNSS sentence itself is timed by its own UTC).
     void observe(const Rmc& rmc) noexcept;
     void observe(const Zda& zda) noexcept;
     void observe(const Gga& gga) noexcept;
