@@ -22,6 +22,8 @@ list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ERFA REQUIRED IMPORTED_TARGET erfa)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 add_library(binnacle_warnings INTERFACE)
 target_compile_options(binnacle_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
@@ -69,6 +71,8 @@ add_library(binnacle
   src/monitor.cpp
   src/nmea_source.cpp
   src/heading_output.cpp
+  src/pictures.cpp
+  src/deviation_card.cpp
 )
 target_include_directories(binnacle PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -76,7 +80,7 @@ target_include_directories(binnacle PUBLIC
 target_include_directories(binnacle PRIVATE ${GeographicLib_INCLUDE_DIRS})
 target_compile_definitions(binnacle PRIVATE BINNACLE_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   BINNACLE_INSTALL_DATA_DIR="${CMAKE_INSTALL_PREFIX}/share/binnacle")
-target_link_libraries(binnacle PUBLIC fmt::fmt PRIVATE ${GeographicLib_LIBRARIES} PkgConfig::ERFA Eigen3::Eigen SQLite::SQLite3 nlohmann_json::nlohmann_json binnacle_warnings Threads::Threads ZLIB::ZLIB)
+target_link_libraries(binnacle PUBLIC fmt::fmt PRIVATE ${GeographicLib_LIBRARIES} PkgConfig::ERFA PkgConfig::CAIRO Eigen3::Eigen SQLite::SQLite3 nlohmann_json::nlohmann_json binnacle_warnings Threads::Threads ZLIB::ZLIB)
 
 add_executable(binnacle_cli
   apps/binnacle/main.cpp
@@ -99,9 +103,27 @@ add_executable(binnacle_cli
   apps/binnacle/cmd_analyze.cpp
   apps/binnacle/cmd_table.cpp
   apps/binnacle/cmd_convert.cpp
+  apps/binnacle/cmd_plot.cpp
+  apps/binnacle/cmd_card.cpp
+  apps/binnacle/cmd_serve.cpp
+  apps/binnacle/workbench_api.cpp
+  apps/binnacle/subprocess.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/web_assets.cpp
 )
 set_target_properties(binnacle_cli PROPERTIES OUTPUT_NAME binnacle)
-target_link_libraries(binnacle_cli PRIVATE binnacle nlohmann_json::nlohmann_json CLI11::CLI11 binnacle_warnings)
+target_link_libraries(binnacle_cli PRIVATE binnacle nlohmann_json::nlohmann_json CLI11::CLI11 binnacle_warnings Threads::Threads)
+target_include_directories(binnacle_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/apps/binnacle)
+target_link_libraries(binnacle_cli PRIVATE PkgConfig::HTTPLIB)
+
+# The workbench's pages (apps/binnacle/web/) are compiled into the binary, so `binnacle serve` needs no
+# install tree and fetches nothing: cmake/embed_web.cmake writes them as byte arrays.
+file(GLOB BINNACLE_WEB_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/binnacle/web/*)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/web_assets.cpp
+  COMMAND ${CMAKE_COMMAND} -DWEB_DIR=${CMAKE_CURRENT_SOURCE_DIR}/apps/binnacle/web
+          -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/generated/web_assets.cpp -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_web.cmake
+  DEPENDS ${BINNACLE_WEB_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_web.cmake
+  COMMENT "Embedding the workbench's pages")
 
 add_subdirectory(apps/wmm_convert)
 

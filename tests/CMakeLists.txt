@@ -55,3 +55,7 @@ add_subdirectory(correction)
 add_subdirectory(monitor)
 add_subdirectory(nmea_io)
 add_subdirectory(voyage)
+# The pictures (SVG with real text), the deviation card (PDF through poppler), the workbench over HTTP.
+add_subdirectory(pictures)
+add_subdirectory(card)
+add_subdirectory(workbench)

@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
         std::vector<std::pair<CLI::App*, Runner>> list;
         for (auto add : {add_simulate, add_analyze, add_table, add_convert, add_actualize, add_accuracy, add_study,
                          add_vessel, add_compass_cmd, add_swing, add_history, add_export, add_import, add_status,
-                         add_field, add_sun, add_observe, add_latitude, add_adjust, add_correct, add_nmea}) {
+                         add_field, add_sun, add_observe, add_latitude, add_adjust, add_correct, add_nmea, add_plot, add_card, add_serve}) {
             Runner run = add(app);
             list.emplace_back(app.get_subcommands(std::function<bool(CLI::App*)>{}).back(), std::move(run));
         }

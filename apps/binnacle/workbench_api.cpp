@@ -1,0 +1,322 @@
+#include "workbench_api.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace binnacle::cli {
+
+namespace {
+using json = nlohmann::json;
+
+std::vector<std::string> words(std::initializer_list<const char*> list) { return {list.begin(), list.end()}; }
+
+std::vector<std::string> join(std::vector<std::string> a, const std::vector<std::string>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+}
+
+// The table of a compass as actualize and accuracy take it (--coefficients, --lambda); --record (a file)
+// is not offered: over the API the record is the server's (--vessel).
+const std::vector<std::string> table_options = words({"coefficients", "lambda"});
+const std::vector<std::string> error_options = words({"m-delta", "m-hk", "m-h", "m-lambda"});
+const std::vector<std::string> hk_options =
+    words({"hk-ratio", "deflector-ashore", "deflector-aboard", "m-deflector", "period-ashore", "period-aboard",
+           "m-period", "hk-nt", "h-nt", "m-hk-nt", "m-h-nt"});
+// Every option of the observe methods but --append, --data-dir and --output (files).
+const std::vector<std::string> observe_options = words(
+    {"compass-course", "variation", "m-variation", "date", "hk-ratio", "source", "note", "lat", "lon", "time",
+     "compass-bearing", "m-bearing", "m-time", "m-tilt", "rising", "setting", "m-altitude", "m-own-position",
+     "m-object-position", "front", "rear", "line-bearing", "m-line-bearing", "object", "ais", "gyro-heading",
+     "gyro-error", "gnss-heading", "cog", "sog", "min-speed", "m-drift", "sog-noise", "m-compass", "m-reference"});
+
+std::vector<ApiCommand> make_commands() {
+    std::vector<ApiCommand> c;
+    auto add = [&](ApiCommand a) { c.push_back(std::move(a)); };
+    add({.path = "analyze", .read_only = false, .record = false, .add_json = true, .stdin_positional = true,
+         .output = ApiOutput::json, .options = words({"step", "limit", "flag-sigma", "no-table"}),
+         .stdin_options = {}, .positional = {}});
+    add({.path = "table", .read_only = true, .record = false, .add_json = true, .stdin_positional = false,
+         .output = ApiOutput::json, .options = words({"coefficients", "step", "by", "limit", "decimals"}),
+         .stdin_options = {}, .positional = {}});
+    add({.path = "accuracy", .read_only = true, .record = false, .add_json = true, .stdin_positional = false,
+         .output = ApiOutput::json,
+         .options = join(join(table_options, error_options),
+                         words({"course", "step", "monte-carlo", "seed", "threads", "target", "bias-delta", "bias-hk",
+                                "bias-h", "bias-lambda"})),
+         .stdin_options = {}, .positional = {}});
+    add({.path = "actualize", .read_only = false, .record = true, .add_json = true, .stdin_positional = false,
+         .output = ApiOutput::json,
+         .options = join(join(join(table_options, error_options), hk_options),
+                         words({"course", "deviation", "h-wmm", "table-errors", "earth-h", "alongside", "ade-changed",
+                                "adjustment-date", "date", "max-age-years", "monte-carlo", "seed", "vessel",
+                                "compass", "dry-run", "observer", "deviation-source", "corrector-moves", "note", "lat",
+                                "lon"})),
+         .stdin_options = words({"observation"}), .positional = {}});
+    for (const char* m : {"sun", "amplitude", "leading-line", "bearing", "gyro", "gnss", "cog"})
+        add({.path = std::string("observe/") + m, .read_only = true, .record = false, .add_json = true,
+             .stdin_positional = false, .output = ApiOutput::json, .options = observe_options, .stdin_options = {},
+             .positional = {}});
+    add({.path = "adjust", .read_only = false, .record = false, .add_json = true, .stdin_positional = false,
+         .output = ApiOutput::lines,
+         .options = words({"step", "plan", "lambda", "sigma", "prior", "limit", "tolerance", "south", "spheres",
+                           "finish"}),
+         .stdin_options = {}, .positional = {}});
+    add({.path = "vessel/list", .read_only = true, .record = true, .add_json = true, .stdin_positional = false,
+         .output = ApiOutput::json, .options = {}, .stdin_options = {}, .positional = {}});
+    add({.path = "vessel/show", .read_only = true, .record = true, .add_json = true, .stdin_positional = false,
+         .output = ApiOutput::json, .options = {}, .stdin_options = {}, .positional = "vessel"});
+    add({.path = "vessel/add", .read_only = false, .record = true, .add_json = true, .stdin_positional = false,
+         .output = ApiOutput::json, .options = words({"name", "imo", "call-sign", "note"}), .stdin_options = {},
+         .positional = {}});
+    add({.path = "compass/list", .read_only = true, .record = true, .add_json = true, .stdin_positional = false,
+         .output = ApiOutput::json, .options = words({"vessel"}), .stdin_options = {}, .positional = {}});
+    add({.path = "compass/add", .read_only = false, .record = true, .add_json = true, .stdin_positional = false,
+         .output = ApiOutput::json, .options = words({"vessel", "name", "role", "make", "serial", "position"}),
+         .stdin_options = {}, .positional = {}});
+    add({.path = "swing/record", .read_only = false, .record = true, .add_json = true, .stdin_positional = true,
+         .output = ApiOutput::json,
+         .options = words({"vessel", "compass", "date", "place", "lat", "lon", "adjuster", "h-nt", "z-nt", "corrector",
+                           "correctors-text", "source", "note"}),
+         .stdin_options = {}, .positional = {}});
+    add({.path = "history", .read_only = true, .record = true, .add_json = true, .stdin_positional = false,
+         .output = ApiOutput::json, .options = words({"vessel", "compass"}), .stdin_options = {}, .positional = {}});
+    add({.path = "status", .read_only = true, .record = true, .add_json = true, .stdin_positional = false,
+         .output = ApiOutput::json,
+         .options = words({"vessel", "date", "actualization-period", "adjustment-period", "max-prolongation",
+                           "drift-limit", "accuracy-limit"}),
+         .stdin_options = {}, .positional = {}});
+    add({.path = "export", .read_only = true, .record = true, .add_json = false, .stdin_positional = false,
+         .output = ApiOutput::json, .options = words({"vessel"}), .stdin_options = {}, .positional = {}});
+    const auto plot_table = words({"vessel", "compass", "coefficients", "lambda", "title"});
+    add({.path = "plot/curve", .read_only = true, .record = true, .add_json = false, .stdin_positional = false,
+         .output = ApiOutput::svg, .options = join(plot_table, words({"limit"})), .stdin_options = words({"swing"}),
+         .positional = {}});
+    add({.path = "plot/napier", .read_only = true, .record = true, .add_json = false, .stdin_positional = false,
+         .output = ApiOutput::svg, .options = plot_table, .stdin_options = words({"swing"}), .positional = {}});
+    add({.path = "plot/accuracy", .read_only = true, .record = true, .add_json = false, .stdin_positional = false,
+         .output = ApiOutput::svg, .options = join(join(plot_table, error_options), words({"course"})),
+         .stdin_options = {}, .positional = {}});
+    add({.path = "plot/history", .read_only = true, .record = true, .add_json = false, .stdin_positional = false,
+         .output = ApiOutput::svg, .options = words({"vessel", "compass", "title"}), .stdin_options = {},
+         .positional = {}});
+    add({.path = "card", .read_only = true, .record = true, .add_json = false, .stdin_positional = false,
+         .output = ApiOutput::card, .options = words({"vessel", "compass", "format", "paper", "step"}),
+         .stdin_options = {}, .positional = {}});
+    return c;
+}
+
+bool contains(const std::vector<std::string>& v, const std::string& s) {
+    return std::find(v.begin(), v.end(), s) != v.end();
+}
+
+/// A number as the CLI's parsers take it: no exponent, and it reads back to the same double.
+std::string number_text(double v, const std::string& key) {
+    if (!std::isfinite(v)) throw ApiError{400, fmt::format("option '{}': not a finite number", key)};
+    if (v == std::trunc(v) && std::fabs(v) < 1e15) return fmt::format("{}", static_cast<long long>(v));
+    std::string s = fmt::format("{}", v);
+    if (s.find_first_of("eE") == std::string::npos) return s;
+    // A tiny or huge value: fixed notation with enough digits, trailing zeros trimmed.
+    s = fmt::format("{:.20f}", v);
+    while (!s.empty() && s.back() == '0') s.pop_back();
+    if (!s.empty() && s.back() == '.') s.pop_back();
+    return s;
+}
+
+/// A string value: bounded, without control characters (a value is one line of the command line).
+std::string text_value(const std::string& v, const std::string& key) {
+    if (v.size() > api_max_value_bytes)
+        throw ApiError{400, fmt::format("option '{}': longer than {} bytes", key, api_max_value_bytes)};
+    for (unsigned char ch : v)
+        if (ch < 0x20 || ch == 0x7f)
+            throw ApiError{400, fmt::format("option '{}': control characters are not accepted", key)};
+    return v;
+}
+
+std::string scalar_value(const json& v, const std::string& key) {
+    if (v.is_string()) return text_value(v.get<std::string>(), key);
+    if (v.is_number()) return number_text(v.get<double>(), key);
+    throw ApiError{400, fmt::format("option '{}': expected a string or a number", key)};
+}
+
+/// "binnacle: stdin:3: …" → "stdin:3: …": the CLI's one line without the program's name.
+std::string first_message(const std::string& err) {
+    std::string line = err.substr(0, err.find('\n'));
+    const std::string prefix = "binnacle: ";
+    if (line.rfind(prefix, 0) == 0) line.erase(0, prefix.size());
+    return line;
+}
+
+/// JSON text that never throws on bytes that are not UTF-8 (they become U+FFFD).
+template <class J>
+std::string dump(const J& j) { return j.dump(-1, ' ', false, J::error_handler_t::replace); }
+
+nlohmann::ordered_json message_lines(const std::string& err) {
+    nlohmann::ordered_json a = nlohmann::ordered_json::array();
+    std::size_t at = 0;
+    while (at < err.size()) {
+        std::size_t end = err.find('\n', at);
+        if (end == std::string::npos) end = err.size();
+        if (end > at) a.push_back(err.substr(at, end - at));
+        at = end + 1;
+    }
+    return a;
+}
+}  // namespace
+
+const std::vector<ApiCommand>& api_commands() {
+    static const std::vector<ApiCommand> all = make_commands();
+    return all;
+}
+
+const ApiCommand* find_api_command(std::string_view path) {
+    for (const auto& c : api_commands())
+        if (c.path == path) return &c;
+    return nullptr;
+}
+
+ApiInvocation build_invocation(const ApiCommand& c, const json& options, const std::string& db) {
+    if (!options.is_object()) throw ApiError{400, "the request body must be a JSON object of options"};
+    ApiInvocation inv;
+    std::size_t at = 0;
+    while (at <= c.path.size()) {
+        std::size_t end = c.path.find('/', at);
+        if (end == std::string::npos) end = c.path.size();
+        inv.args.push_back(c.path.substr(at, end - at));
+        at = end + 1;
+    }
+    bool have_stdin = false;
+    bool stdin_used = c.stdin_positional;
+    for (const auto& [raw_key, value] : options.items()) {
+        std::string key = raw_key;
+        std::replace(key.begin(), key.end(), '_', '-');
+        if (key == "stdin") {
+            if (!value.is_string()) throw ApiError{400, "'stdin': expected the text for the command's standard input"};
+            inv.input = value.get<std::string>();
+            have_stdin = true;
+            continue;
+        }
+        if (!c.positional.empty() && key == c.positional) continue;
+        if (key == "json") continue;  // added by the server where the command has it
+        if (key == "db")
+            throw ApiError{400, "option 'db' is not offered over the API: the workbench works on the record it was "
+                                "started with (binnacle serve --db)"};
+        if (contains(c.stdin_options, key)) {
+            if (!value.is_string() || value.get<std::string>() != "-")
+                throw ApiError{400, fmt::format("option '{}': over the API it reads the key \"stdin\": give \"-\"", key)};
+            inv.args.push_back("--" + key + "=-");
+            stdin_used = true;
+            continue;
+        }
+        if (!contains(c.options, key)) {
+            const bool file_option = key == "output" || key == "o" || key == "input" || key == "session" ||
+                                     key == "data-dir" || key == "record" || key == "append" || key == "simulate" ||
+                                     key == "correctors-file" || key == "plot";
+            throw ApiError{400, file_option
+                                    ? fmt::format("option '{}' is not offered over the API: it names a file on the server", key)
+                                    : fmt::format("option '{}' is not an option of binnacle {} over the API", key,
+                                                  c.path)};
+        }
+        if (value.is_boolean()) {
+            if (value.get<bool>()) inv.args.push_back("--" + key);
+        } else if (value.is_array()) {
+            if (value.size() > 256) throw ApiError{400, fmt::format("option '{}': more than 256 values", key)};
+            for (const auto& v : value) inv.args.push_back("--" + key + "=" + scalar_value(v, key));
+        } else if (value.is_null()) {
+            // left out
+        } else {
+            inv.args.push_back("--" + key + "=" + scalar_value(value, key));
+        }
+    }
+    if (have_stdin && !stdin_used)
+        throw ApiError{400, fmt::format("'stdin': binnacle {} reads no standard input here{}", c.path,
+                                        c.stdin_options.empty() ? ""
+                                                                : fmt::format(" (give \"{}\": \"-\")", c.stdin_options[0]))};
+    if (c.stdin_positional && !have_stdin)
+        throw ApiError{400, fmt::format("'stdin': binnacle {} needs its input (the swing CSV) in \"stdin\"", c.path)};
+    if (c.add_json) inv.args.push_back("--json");
+    if (c.record) inv.args.push_back("--db=" + db);
+    if (!c.positional.empty()) {
+        const auto it = options.find(c.positional);
+        if (it == options.end()) throw ApiError{400, fmt::format("'{}' is required", c.positional)};
+        inv.args.push_back("--");
+        inv.args.push_back(scalar_value(*it, c.positional));
+    } else if (c.stdin_positional) {
+        inv.args.push_back("-");
+    }
+    return inv;
+}
+
+json options_from_query(const std::vector<std::pair<std::string, std::string>>& params) {
+    json o = json::object();
+    for (const auto& [k, v] : params) {
+        if (o.contains(k)) {
+            if (!o[k].is_array()) o[k] = json::array({o[k]});
+            o[k].push_back(v);
+        } else if (v == "true" || v.empty()) {
+            o[k] = true;
+        } else if (v == "false") {
+            o[k] = false;
+        } else {
+            o[k] = v;
+        }
+    }
+    return o;
+}
+
+ApiReply error_reply(int status, const std::string& message, std::optional<int> exit_code) {
+    nlohmann::ordered_json j = {{"ok", false}, {"error", message}};
+    if (exit_code) j["exit"] = *exit_code;
+    return {status, "application/json", dump(j)};
+}
+
+ApiReply reply_for(const ApiCommand& c, const ProcessResult& r, const std::string& card_format) {
+    // Ordered, so that the result keeps the command's own key order.
+    using json = nlohmann::ordered_json;
+    if (r.timed_out) return error_reply(500, fmt::format("binnacle {} took too long and was stopped", c.path));
+    if (r.truncated) return error_reply(500, fmt::format("binnacle {} wrote more than the server accepts", c.path));
+    if (!r.exited)
+        return error_reply(500, fmt::format("binnacle {} ended by signal {} (a bug: please report it)", c.path,
+                                            r.term_signal));
+    if (r.exit_code == 2) return error_reply(400, first_message(r.err), 2);
+    if (r.exit_code != 0) {
+        const std::string m = first_message(r.err);
+        return error_reply(500, m.empty() ? fmt::format("binnacle {} failed (exit {})", c.path, r.exit_code) : m,
+                           r.exit_code);
+    }
+    switch (c.output) {
+        case ApiOutput::svg:
+            return {200, "image/svg+xml; charset=utf-8", r.out};
+        case ApiOutput::card: {
+            const std::string type = card_format == "svg"   ? "image/svg+xml; charset=utf-8"
+                                     : card_format == "png" ? "image/png"
+                                                            : "application/pdf";
+            return {200, type, r.out};
+        }
+        case ApiOutput::lines: {
+            json a = json::array();
+            std::size_t at = 0;
+            while (at < r.out.size()) {
+                std::size_t end = r.out.find('\n', at);
+                if (end == std::string::npos) end = r.out.size();
+                if (end > at) {
+                    json line = json::parse(r.out.begin() + static_cast<std::ptrdiff_t>(at),
+                                            r.out.begin() + static_cast<std::ptrdiff_t>(end), nullptr, false);
+                    if (line.is_discarded())
+                        return error_reply(500, fmt::format("binnacle {} wrote a line that is not JSON", c.path));
+                    a.push_back(std::move(line));
+                }
+                at = end + 1;
+            }
+            return {200, "application/json", dump(json{{"ok", true}, {"result", a}, {"messages", message_lines(r.err)}})};
+        }
+        case ApiOutput::json:
+            break;
+    }
+    json result = json::parse(r.out, nullptr, false);
+    if (result.is_discarded()) return error_reply(500, fmt::format("binnacle {} did not write JSON", c.path));
+    return {200, "application/json", dump(json{{"ok", true}, {"result", result}, {"messages", message_lines(r.err)}})};
+}
+
+}  // namespace binnacle::cli

@@ -1,0 +1,48 @@
+// A `binnacle serve` child for the workbench tests: started on a free loopback port (--port 0), its
+// address read from the line it prints, its standard error collected, stopped by a signal.
+#pragma once
+
+#include <sys/types.h>
+
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace binnacle::wbtest {
+
+class ServerProcess {
+public:
+    /// Runs `exe serve --port 0 --db DB extra…` and waits (at most 20 s) for "listening on http://HOST:PORT/".
+    /// On failure `started()` is false and `log()` says why.
+    ServerProcess(const std::string& exe, const std::string& db, const std::vector<std::string>& extra = {});
+    ~ServerProcess();
+    ServerProcess(const ServerProcess&) = delete;
+    ServerProcess& operator=(const ServerProcess&) = delete;
+
+    bool started() const { return port_ > 0; }
+    int port() const { return port_; }
+    const std::string& host() const { return host_; }
+    /// Everything the server wrote on standard error so far.
+    std::string log() const;
+
+    /// Sends `sig` and waits up to `seconds` for the exit. The exit status, or nullopt if it did not end
+    /// (it is then killed).
+    std::optional<int> stop(int sig, double seconds);
+    /// Whether the process is still running.
+    bool running();
+
+private:
+    pid_t pid_ = -1;
+    int err_fd_ = -1;
+    int port_ = 0;
+    std::string host_;
+    mutable std::mutex mutex_;
+    std::string log_;
+    std::thread reader_;
+    bool reaped_ = false;
+    int status_ = 0;
+};
+
+}  // namespace binnacle::wbtest
