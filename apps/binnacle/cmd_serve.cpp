@@ -83,6 +83,12 @@ int run_serve(const ServeOptions& o) {
     ::signal(SIGPIPE, SIG_IGN);
 
     httplib::Server server;
+    // httplib's default also sets SO_REUSEPORT, which would let a second `binnacle serve` share the port
+    // (and the browser's requests) silently. Only SO_REUSEADDR: a restart binds at once, a clash is refused.
+    server.set_socket_options([](socket_t sock) {
+        int yes = 1;
+        ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+    });
     server.set_keep_alive_timeout(2);  // short: a stop never waits long for an idle browser connection
     server.set_keep_alive_max_count(100);
     server.set_read_timeout(10, 0);

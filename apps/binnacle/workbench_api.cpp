@@ -34,19 +34,19 @@ const std::vector<std::string> observe_options = words(
 std::vector<ApiCommand> make_commands() {
     std::vector<ApiCommand> c;
     auto add = [&](ApiCommand a) { c.push_back(std::move(a)); };
-    add({.path = "analyze", .read_only = false, .record = false, .add_json = true, .stdin_positional = true,
+    add({.path = "analyze", .read_only = false, .record = false, .add_json = true, .stdin_positional = true, .reads_stdin = false,
          .output = ApiOutput::json, .options = words({"step", "limit", "flag-sigma", "no-table"}),
          .stdin_options = {}, .positional = {}});
-    add({.path = "table", .read_only = true, .record = false, .add_json = true, .stdin_positional = false,
+    add({.path = "table", .read_only = true, .record = false, .add_json = true, .stdin_positional = false, .reads_stdin = false,
          .output = ApiOutput::json, .options = words({"coefficients", "step", "by", "limit", "decimals"}),
          .stdin_options = {}, .positional = {}});
-    add({.path = "accuracy", .read_only = true, .record = false, .add_json = true, .stdin_positional = false,
+    add({.path = "accuracy", .read_only = true, .record = false, .add_json = true, .stdin_positional = false, .reads_stdin = false,
          .output = ApiOutput::json,
          .options = join(join(table_options, error_options),
                          words({"course", "step", "monte-carlo", "seed", "threads", "target", "bias-delta", "bias-hk",
                                 "bias-h", "bias-lambda"})),
          .stdin_options = {}, .positional = {}});
-    add({.path = "actualize", .read_only = false, .record = true, .add_json = true, .stdin_positional = false,
+    add({.path = "actualize", .read_only = false, .record = true, .add_json = true, .stdin_positional = false, .reads_stdin = false,
          .output = ApiOutput::json,
          .options = join(join(join(table_options, error_options), hk_options),
                          words({"course", "deviation", "h-wmm", "table-errors", "earth-h", "alongside", "ade-changed",
@@ -56,52 +56,52 @@ std::vector<ApiCommand> make_commands() {
          .stdin_options = words({"observation"}), .positional = {}});
     for (const char* m : {"sun", "amplitude", "leading-line", "bearing", "gyro", "gnss", "cog"})
         add({.path = std::string("observe/") + m, .read_only = true, .record = false, .add_json = true,
-             .stdin_positional = false, .output = ApiOutput::json, .options = observe_options, .stdin_options = {},
+             .stdin_positional = false, .reads_stdin = false, .output = ApiOutput::json, .options = observe_options, .stdin_options = {},
              .positional = {}});
-    add({.path = "adjust", .read_only = false, .record = false, .add_json = true, .stdin_positional = false,
+    add({.path = "adjust", .read_only = false, .record = false, .add_json = true, .stdin_positional = false, .reads_stdin = true,
          .output = ApiOutput::lines,
          .options = words({"step", "plan", "lambda", "sigma", "prior", "limit", "tolerance", "south", "spheres",
                            "finish"}),
          .stdin_options = {}, .positional = {}});
-    add({.path = "vessel/list", .read_only = true, .record = true, .add_json = true, .stdin_positional = false,
+    add({.path = "vessel/list", .read_only = true, .record = true, .add_json = true, .stdin_positional = false, .reads_stdin = false,
          .output = ApiOutput::json, .options = {}, .stdin_options = {}, .positional = {}});
-    add({.path = "vessel/show", .read_only = true, .record = true, .add_json = true, .stdin_positional = false,
+    add({.path = "vessel/show", .read_only = true, .record = true, .add_json = true, .stdin_positional = false, .reads_stdin = false,
          .output = ApiOutput::json, .options = {}, .stdin_options = {}, .positional = "vessel"});
-    add({.path = "vessel/add", .read_only = false, .record = true, .add_json = true, .stdin_positional = false,
+    add({.path = "vessel/add", .read_only = false, .record = true, .add_json = true, .stdin_positional = false, .reads_stdin = false,
          .output = ApiOutput::json, .options = words({"name", "imo", "call-sign", "note"}), .stdin_options = {},
          .positional = {}});
-    add({.path = "compass/list", .read_only = true, .record = true, .add_json = true, .stdin_positional = false,
+    add({.path = "compass/list", .read_only = true, .record = true, .add_json = true, .stdin_positional = false, .reads_stdin = false,
          .output = ApiOutput::json, .options = words({"vessel"}), .stdin_options = {}, .positional = {}});
-    add({.path = "compass/add", .read_only = false, .record = true, .add_json = true, .stdin_positional = false,
+    add({.path = "compass/add", .read_only = false, .record = true, .add_json = true, .stdin_positional = false, .reads_stdin = false,
          .output = ApiOutput::json, .options = words({"vessel", "name", "role", "make", "serial", "position"}),
          .stdin_options = {}, .positional = {}});
-    add({.path = "swing/record", .read_only = false, .record = true, .add_json = true, .stdin_positional = true,
+    add({.path = "swing/record", .read_only = false, .record = true, .add_json = true, .stdin_positional = true, .reads_stdin = false,
          .output = ApiOutput::json,
          .options = words({"vessel", "compass", "date", "place", "lat", "lon", "adjuster", "h-nt", "z-nt", "corrector",
                            "correctors-text", "source", "note"}),
          .stdin_options = {}, .positional = {}});
-    add({.path = "history", .read_only = true, .record = true, .add_json = true, .stdin_positional = false,
+    add({.path = "history", .read_only = true, .record = true, .add_json = true, .stdin_positional = false, .reads_stdin = false,
          .output = ApiOutput::json, .options = words({"vessel", "compass"}), .stdin_options = {}, .positional = {}});
-    add({.path = "status", .read_only = true, .record = true, .add_json = true, .stdin_positional = false,
+    add({.path = "status", .read_only = true, .record = true, .add_json = true, .stdin_positional = false, .reads_stdin = false,
          .output = ApiOutput::json,
          .options = words({"vessel", "date", "actualization-period", "adjustment-period", "max-prolongation",
                            "drift-limit", "accuracy-limit"}),
          .stdin_options = {}, .positional = {}});
-    add({.path = "export", .read_only = true, .record = true, .add_json = false, .stdin_positional = false,
+    add({.path = "export", .read_only = true, .record = true, .add_json = false, .stdin_positional = false, .reads_stdin = false,
          .output = ApiOutput::json, .options = words({"vessel"}), .stdin_options = {}, .positional = {}});
     const auto plot_table = words({"vessel", "compass", "coefficients", "lambda", "title"});
-    add({.path = "plot/curve", .read_only = true, .record = true, .add_json = false, .stdin_positional = false,
+    add({.path = "plot/curve", .read_only = true, .record = true, .add_json = false, .stdin_positional = false, .reads_stdin = false,
          .output = ApiOutput::svg, .options = join(plot_table, words({"limit"})), .stdin_options = words({"swing"}),
          .positional = {}});
-    add({.path = "plot/napier", .read_only = true, .record = true, .add_json = false, .stdin_positional = false,
+    add({.path = "plot/napier", .read_only = true, .record = true, .add_json = false, .stdin_positional = false, .reads_stdin = false,
          .output = ApiOutput::svg, .options = plot_table, .stdin_options = words({"swing"}), .positional = {}});
-    add({.path = "plot/accuracy", .read_only = true, .record = true, .add_json = false, .stdin_positional = false,
+    add({.path = "plot/accuracy", .read_only = true, .record = true, .add_json = false, .stdin_positional = false, .reads_stdin = false,
          .output = ApiOutput::svg, .options = join(join(plot_table, error_options), words({"course"})),
          .stdin_options = {}, .positional = {}});
-    add({.path = "plot/history", .read_only = true, .record = true, .add_json = false, .stdin_positional = false,
+    add({.path = "plot/history", .read_only = true, .record = true, .add_json = false, .stdin_positional = false, .reads_stdin = false,
          .output = ApiOutput::svg, .options = words({"vessel", "compass", "title"}), .stdin_options = {},
          .positional = {}});
-    add({.path = "card", .read_only = true, .record = true, .add_json = false, .stdin_positional = false,
+    add({.path = "card", .read_only = true, .record = true, .add_json = false, .stdin_positional = false, .reads_stdin = false,
          .output = ApiOutput::card, .options = words({"vessel", "compass", "format", "paper", "step"}),
          .stdin_options = {}, .positional = {}});
     return c;
@@ -187,7 +187,7 @@ ApiInvocation build_invocation(const ApiCommand& c, const json& options, const s
         at = end + 1;
     }
     bool have_stdin = false;
-    bool stdin_used = c.stdin_positional;
+    bool stdin_used = c.stdin_positional || c.reads_stdin;
     for (const auto& [raw_key, value] : options.items()) {
         std::string key = raw_key;
         std::replace(key.begin(), key.end(), '_', '-');
@@ -199,6 +199,9 @@ ApiInvocation build_invocation(const ApiCommand& c, const json& options, const s
         }
         if (!c.positional.empty() && key == c.positional) continue;
         if (key == "json") continue;  // added by the server where the command has it
+        // adjust's --finish reports on --step lines without reading input; with "stdin" the report comes at
+        // the end of the readings anyway, so the page's "finish" means just that.
+        if (c.reads_stdin && key == "finish" && options.contains("stdin")) continue;
         if (key == "db")
             throw ApiError{400, "option 'db' is not offered over the API: the workbench works on the record it was "
                                 "started with (binnacle serve --db)"};

@@ -30,6 +30,7 @@ struct ApiCommand {
     bool record = false;                 ///< takes --db (the server's record)
     bool add_json = true;                ///< the server adds --json
     bool stdin_positional = false;       ///< its INPUT positional is "-", fed from "stdin"
+    bool reads_stdin = false;            ///< reads standard input by default (adjust's readings)
     ApiOutput output = ApiOutput::json;
     std::vector<std::string> options;    ///< the long options (without --) a request may set
     std::vector<std::string> stdin_options;  ///< options whose only accepted value is "-" (read from "stdin")

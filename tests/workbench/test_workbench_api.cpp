@@ -127,9 +127,9 @@ TEST_F(WorkbenchApi, AnalyzeRecoversTheSimulatedShipAndMatchesTheCli) {
     write_file("swing.csv", csv);
     const json cli = bn_json({"analyze", "swing.csv", "--step", "15", "--json"});
     json api = j["result"];
-    api.erase("source");
+    api.erase("input");  // the input's name: "stdin" over the API
     json expected = cli;
-    expected.erase("source");
+    expected.erase("input");
     EXPECT_EQ(api, expected);
 }
 
@@ -200,7 +200,7 @@ TEST_F(WorkbenchApi, TableAndAccuracyByGet) {
 }
 
 TEST_F(WorkbenchApi, GuidedAdjustmentIsReplayedFromTheLines) {
-    auto [status, j] = post("/api/adjust", {{"stdin", "N 356.5\nE 3.5W\n"}, {"lambda", 0.9}, {"finish", true}});
+    auto [status, j] = post("/api/adjust", {{"stdin", "N 356.5\nE 3.5W\n"}, {"lambda", 0.9}});
     ASSERT_EQ(status, 200) << j.dump();
     ASSERT_TRUE(j["result"].is_array());
     EXPECT_EQ(j["result"].size(), 3u) << j.dump();  // two instructions and the report
@@ -272,7 +272,7 @@ TEST_F(WorkbenchApi, HostileRequestsGetJsonErrorsAndChangeNothing) {
     expect_error(client_->Post("/api/table", R"({"coefficients":"--help"})", "application/json"), 400, "");
     // The CLI's own refusals.
     expect_error(client_->Post("/api/table", R"({"coefficients":"0,1,0,0,0","step":7})", "application/json"), 400, "step");
-    expect_error(client_->Post("/api/vessel/add", R"({"name":"X","imo":"1234567"})", "application/json"), 400, "IMO");
+    expect_error(client_->Post("/api/vessel/add", R"({"name":"X","imo":"1234568"})", "application/json"), 400, "IMO");
     expect_error(client_->Post("/api/actualize", R"({"vessel":"nobody","course":"045","deviation":"1E","hk-ratio":0.9})",
                                "application/json"),
                  400, "nobody");
