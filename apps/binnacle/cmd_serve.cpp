@@ -1,5 +1,7 @@
 // binnacle serve: the bridge workbench -- the pages of apps/binnacle/web/ and the JSON API of
 // workbench_api.hpp over HTTP (cpp-httplib), on loopback unless told otherwise (docs/workbench.md).
+#include <netinet/in.h>
+#include <netinet/tcp.h>
 #include <pthread.h>
 #include <signal.h>
 #include <unistd.h>
@@ -85,9 +87,12 @@ int run_serve(const ServeOptions& o) {
     httplib::Server server;
     // httplib's default also sets SO_REUSEPORT, which would let a second `binnacle serve` share the port
     // (and the browser's requests) silently. Only SO_REUSEADDR: a restart binds at once, a clash is refused.
+    // TCP_NODELAY (inherited by the accepted sockets): a small JSON answer goes out at once, not after
+    // the client's delayed ACK (Nagle), which cost 20-40 ms a request.
     server.set_socket_options([](socket_t sock) {
         int yes = 1;
         ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+        ::setsockopt(sock, IPPROTO_TCP, TCP_NODELAY, &yes, sizeof yes);
     });
     server.set_keep_alive_timeout(2);  // short: a stop never waits long for an idle browser connection
     server.set_keep_alive_max_count(100);
