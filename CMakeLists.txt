@@ -23,6 +23,7 @@ find_package(GeographicLib REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ERFA REQUIRED IMPORTED_TARGET erfa)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 add_library(binnacle_warnings INTERFACE)
@@ -80,7 +81,7 @@ target_include_directories(binnacle PUBLIC
 target_include_directories(binnacle PRIVATE ${GeographicLib_INCLUDE_DIRS})
 target_compile_definitions(binnacle PRIVATE BINNACLE_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   BINNACLE_INSTALL_DATA_DIR="${CMAKE_INSTALL_PREFIX}/share/binnacle")
-target_link_libraries(binnacle PUBLIC fmt::fmt PRIVATE ${GeographicLib_LIBRARIES} PkgConfig::ERFA PkgConfig::CAIRO Eigen3::Eigen SQLite::SQLite3 nlohmann_json::nlohmann_json binnacle_warnings Threads::Threads ZLIB::ZLIB)
+target_link_libraries(binnacle PUBLIC fmt::fmt PRIVATE ${GeographicLib_LIBRARIES} PkgConfig::ERFA PkgConfig::CAIRO PkgConfig::FONTCONFIG Eigen3::Eigen SQLite::SQLite3 nlohmann_json::nlohmann_json binnacle_warnings Threads::Threads ZLIB::ZLIB)
 
 add_executable(binnacle_cli
   apps/binnacle/main.cpp

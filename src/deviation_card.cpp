@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cairo-pdf.h>
 #include <cairo.h>
+#include <fontconfig/fontconfig.h>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
@@ -906,6 +907,11 @@ std::string render_card(const DeviationCard& card, CardFormat format, Paper pape
         case CardFormat::svg: return render_svg(card, page_size(paper), m);
     }
     throw std::runtime_error("unknown card format");
+}
+
+void release_font_caches() noexcept {
+    cairo_debug_reset_static_data();
+    FcFini();
 }
 
 }  // namespace binnacle

@@ -68,6 +68,11 @@ Runner add_card(CLI::App& app) {
                              "--output");
         std::string bytes;
         {
+            // The process ends after this: free cairo's and fontconfig's caches however the card went, so
+            // that LeakSanitizer (the asan preset) sees a clean exit.
+            struct ReleaseFonts {
+                ~ReleaseFonts() { release_font_caches(); }
+            } release_fonts;
             const Record r(record_path(o->db), Record::Mode::read_only);
             const Vessel v = r.find_vessel(o->vessel);
             const Compass c = r.find_compass(v.id, o->compass);

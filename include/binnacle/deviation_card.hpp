@@ -77,4 +77,10 @@ DeviationCard card_from_record(const Record& r, std::int64_t vessel_id, std::int
 /// Throws std::runtime_error if cairo fails.
 std::string render_card(const DeviationCard& card, CardFormat format, Paper paper);
 
+/// Frees cairo's and fontconfig's process-wide caches (cairo_debug_reset_static_data, FcFini), which
+/// render_card fills and which otherwise live until the process ends (LeakSanitizer reports them as
+/// leaks). Call it once, just before the process ends, when nothing else in it uses cairo or fontconfig:
+/// `binnacle card` does, and so do the card tests. Never from a library user that keeps drawing.
+void release_font_caches() noexcept;
+
 }  // namespace binnacle

@@ -257,6 +257,14 @@ protected:
 
 // ---- PDF ------------------------------------------------------------------------------------------------
 
+// The library tests render cards in this process: free cairo's and fontconfig's caches at the end, as
+// `binnacle card` does, so that LeakSanitizer (the asan preset) sees a clean exit.
+class FontCaches : public ::testing::Environment {
+public:
+    void TearDown() override { binnacle::release_font_caches(); }
+};
+[[maybe_unused]] ::testing::Environment* const font_caches = ::testing::AddGlobalTestEnvironment(new FontCaches);
+
 TEST_F(CardTest, PdfA4Every15DegreesMatchesTheSimulator) {
     make_record();
     const RunResult r = ok({"card", "--vessel", "9074729", "--date", "2027-01-10", "--db", db(), "-o", "card.pdf"});
