@@ -66,20 +66,12 @@ struct LoadedTable {
 
 /// The table of the compass's latest full adjustment, λ optional (the curve pictures do not need it).
 LoadedTable record_table(const PlotOptions& o) {
-    const Record r(record_path(o.db), Record::Mode::read_only);
-    const Vessel v = r.find_vessel(o.vessel);
-    const Compass c = r.find_compass(v.id, o.compass);
-    const std::optional<Adjustment> a = r.latest_adjustment(c.id);
-    if (!a)
-        throw InputError(fmt::format("compass \"{}\" of {} has no full adjustment in the record (binnacle swing record)",
-                                     c.name, v.name),
-                         "--vessel");
+    const RecordTable rt = load_record_table(o.db, o.vessel, o.compass, o.lambda, true, "--vessel", false);
     LoadedTable t;
-    t.table.coefficients = from_degrees({a->A, a->B, a->C, a->D, a->E});
-    if (o.lambda) t.table.lambda = *o.lambda, t.lambda_known = true;
-    else if (a->lambda) t.table.lambda = *a->lambda, t.lambda_known = true;
+    t.table = rt.table;
+    t.lambda_known = rt.lambda_known;
     t.source = "--vessel";
-    t.description = fmt::format("{}, {} compass, table of {}", v.name, c.name, a->date);
+    t.description = fmt::format("{}, {} compass, table of {}", rt.vessel.name, rt.compass.name, rt.adjustment.date);
     return t;
 }
 

@@ -24,10 +24,12 @@ void CompassTableOptions::add_to(CLI::App& cmd, bool required) {
 }
 
 RecordTable load_record_table(const std::string& db, const std::string& vessel, const std::string& compass,
-                              std::optional<double> lambda, bool read_only, const std::string& option) {
+                              std::optional<double> lambda, bool read_only, const std::string& option,
+                              bool require_lambda) {
     RecordTable r;
     r.record = std::make_unique<Record>(record_path(db), read_only ? Record::Mode::read_only : Record::Mode::read_write);
-    const Vessel v = r.record->find_vessel(vessel);
+    r.vessel = r.record->find_vessel(vessel);
+    const Vessel& v = r.vessel;
     r.compass = r.record->find_compass(v.id, compass);
     const std::optional<Adjustment> adjustment = r.record->latest_adjustment(r.compass.id);
     if (!adjustment)
@@ -38,6 +40,7 @@ RecordTable load_record_table(const std::string& db, const std::string& vessel, 
     r.table.coefficients = from_degrees({adjustment->A, adjustment->B, adjustment->C, adjustment->D, adjustment->E});
     if (lambda) r.table.lambda = *lambda;
     else if (adjustment->lambda) r.table.lambda = *adjustment->lambda;
+    else if (!require_lambda) r.lambda_known = false;
     else
         throw InputError(fmt::format("the full adjustment of {} has no λ (no H_k/H was observed): give --lambda",
                                      adjustment->date),

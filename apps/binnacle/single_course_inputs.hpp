@@ -28,15 +28,19 @@ struct CompassTableOptions {
 /// The table of a compass from its latest full adjustment in the compass record (`--vessel`, `--compass`,
 /// `--db`): the coefficients, λ (the adjustment's, or `lambda` when given), and the record kept open for
 /// whatever the command stores. Throws InputError naming `option` when the compass has no full adjustment
-/// or the adjustment has no λ and none is given.
+/// or the adjustment has no λ and none is given — unless `require_lambda` is false (a deviation curve needs no
+/// λ): λ is then 1 and `lambda_known` false.
 struct RecordTable {
     std::unique_ptr<Record> record;
+    Vessel vessel;
     Compass compass;
     Adjustment adjustment;
     CompassTable table;
+    bool lambda_known = true;
 };
 RecordTable load_record_table(const std::string& db, const std::string& vessel, const std::string& compass,
-                              std::optional<double> lambda, bool read_only, const std::string& option = "--vessel");
+                              std::optional<double> lambda, bool read_only, const std::string& option = "--vessel",
+                              bool require_lambda = true);
 
 /// The four H_k/H forms with their uncertainty options.
 struct HkOptions {
