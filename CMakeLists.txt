@@ -38,50 +38,7 @@ endif()
 
 configure_file(src/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/binnacle/version.hpp @ONLY)
 
-add_library(binnacle
-  src/error.cpp
-  src/angle.cpp
-  src/coefficients.cpp
-  src/least_squares.cpp
-  src/model.cpp
-  src/simulator.cpp
-  src/analysis.cpp
-  src/table.cpp
-  src/conversion.cpp
-  src/single_course.cpp
-  src/directive_force.cpp
-  src/accuracy.cpp
-  src/svg_plot.cpp
-  src/study.cpp
-  src/sqlite.cpp
-  src/record.cpp
-  src/record_json.cpp
-  src/geomagnetism.cpp
-  src/sun.cpp
-  src/bearing.cpp
-  src/heading_reference.cpp
-  src/latitude.cpp
-  src/swing_csv.cpp
-  src/heel.cpp
-  src/correctors.cpp
-  src/nmea.cpp
-  src/correction.cpp
-  src/adjustment.cpp
-  src/simulated_adjuster.cpp
-  src/voyage.cpp
-  src/monitor.cpp
-  src/nmea_source.cpp
-  src/heading_output.cpp
-  src/pictures.cpp
-  src/deviation_card.cpp
-)
-target_include_directories(binnacle PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
-target_include_directories(binnacle PRIVATE ${GeographicLib_INCLUDE_DIRS})
-target_compile_definitions(binnacle PRIVATE BINNACLE_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  BINNACLE_INSTALL_DATA_DIR="${CMAKE_INSTALL_PREFIX}/share/binnacle")
-target_link_libraries(binnacle PUBLIC fmt::fmt PRIVATE ${GeographicLib_LIBRARIES} PkgConfig::ERFA PkgConfig::CAIRO PkgConfig::FONTCONFIG Eigen3::Eigen SQLite::SQLite3 nlohmann_json::nlohmann_json binnacle_warnings Threads::Threads ZLIB::ZLIB)
+add_subdirectory(src)
 
 add_executable(binnacle_cli
   apps/binnacle/main.cpp
@@ -112,6 +69,9 @@ add_executable(binnacle_cli
   ${CMAKE_CURRENT_BINARY_DIR}/generated/web_assets.cpp
 )
 set_target_properties(binnacle_cli PROPERTIES OUTPUT_NAME binnacle)
+# Every command file includes CLI11 and nlohmann-json: parse them once.
+target_precompile_headers(binnacle_cli PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <fmt/format.h>
+  <functional> <optional> <string> <string_view> <vector>)
 target_link_libraries(binnacle_cli PRIVATE binnacle nlohmann_json::nlohmann_json CLI11::CLI11 binnacle_warnings Threads::Threads)
 target_include_directories(binnacle_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/apps/binnacle)
 target_link_libraries(binnacle_cli PRIVATE PkgConfig::HTTPLIB)

@@ -14,13 +14,13 @@
 
 #include <benchmark/benchmark.h>
 
-#include "binnacle/analysis.hpp"
-#include "binnacle/angle.hpp"
-#include "binnacle/coefficients.hpp"
-#include "binnacle/model.hpp"
-#include "binnacle/simulator.hpp"
-#include "binnacle/swing_csv.hpp"
-#include "binnacle/table.hpp"
+#include "binnacle/core/analysis.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/core/coefficients.hpp"
+#include "binnacle/core/model.hpp"
+#include "binnacle/ship/simulator.hpp"
+#include "binnacle/core/swing_csv.hpp"
+#include "binnacle/core/table.hpp"
 
 namespace {
 

@@ -11,12 +11,12 @@
 
 #include <benchmark/benchmark.h>
 
-#include "binnacle/coefficients.hpp"
-#include "binnacle/geomagnetism.hpp"
-#include "binnacle/monitor.hpp"
-#include "binnacle/nmea.hpp"
-#include "binnacle/nmea_source.hpp"
-#include "binnacle/voyage.hpp"
+#include "binnacle/core/coefficients.hpp"
+#include "binnacle/sea/geomagnetism.hpp"
+#include "binnacle/monitor/monitor.hpp"
+#include "binnacle/nmea/nmea.hpp"
+#include "binnacle/nmea_io/nmea_source.hpp"
+#include "binnacle/simulation/voyage.hpp"
 
 namespace {
 

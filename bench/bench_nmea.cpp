@@ -33,7 +33,7 @@
 #include <string_view>
 #include <vector>
 
-#include "binnacle/nmea.hpp"
+#include "binnacle/nmea/nmea.hpp"
 
 namespace {
 

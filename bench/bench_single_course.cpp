@@ -5,10 +5,10 @@
 #include <random>
 #include <vector>
 
-#include "binnacle/accuracy.hpp"
-#include "binnacle/angle.hpp"
-#include "binnacle/simulator.hpp"
-#include "binnacle/single_course.hpp"
+#include "binnacle/single_course/accuracy.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/ship/simulator.hpp"
+#include "binnacle/single_course/single_course.hpp"
 
 namespace {
 using namespace binnacle;

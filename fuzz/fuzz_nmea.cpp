@@ -1,4 +1,4 @@
-// libFuzzer target for the NMEA 0183 parser (binnacle/nmea.hpp). Built and run by scripts/fuzz with
+// libFuzzer target for the NMEA 0183 parser (binnacle/nmea/nmea.hpp). Built and run by scripts/fuzz with
 // clang++ -fsanitize=fuzzer,address,undefined; seed corpus in fuzz/corpus/, dictionary fuzz/nmea.dict.
 //
 // For each input (any bytes, libFuzzer hands them over in a heap block of exactly their size, so any read
@@ -25,7 +25,7 @@
 #include <type_traits>
 #include <variant>
 
-#include "binnacle/nmea.hpp"
+#include "binnacle/nmea/nmea.hpp"
 
 namespace {
 

@@ -3,8 +3,8 @@
 
 #include <random>
 
-#include "binnacle/angle.hpp"
-#include "binnacle/simulator.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/ship/simulator.hpp"
 
 namespace binnacle::testing {
 

@@ -12,11 +12,11 @@
 
 #include "random_ship.hpp"
 
-#include "binnacle/analysis.hpp"
-#include "binnacle/angle.hpp"
-#include "binnacle/coefficients.hpp"
-#include "binnacle/error.hpp"
-#include "binnacle/simulator.hpp"
+#include "binnacle/core/analysis.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/core/coefficients.hpp"
+#include "binnacle/core/error.hpp"
+#include "binnacle/ship/simulator.hpp"
 
 namespace {
 

@@ -12,9 +12,9 @@
 
 #include <gtest/gtest.h>
 
-#include "binnacle/analysis.hpp"
-#include "binnacle/angle.hpp"
-#include "binnacle/simulator.hpp"
+#include "binnacle/core/analysis.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/ship/simulator.hpp"
 
 namespace {
 

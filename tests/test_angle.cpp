@@ -8,8 +8,8 @@
 
 #include <gtest/gtest.h>
 
-#include "binnacle/angle.hpp"
-#include "binnacle/error.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/core/error.hpp"
 
 namespace {
 

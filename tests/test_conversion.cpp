@@ -8,9 +8,9 @@
 
 #include "random_ship.hpp"
 
-#include "binnacle/angle.hpp"
-#include "binnacle/conversion.hpp"
-#include "binnacle/simulator.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/core/conversion.hpp"
+#include "binnacle/ship/simulator.hpp"
 
 namespace {
 

@@ -9,10 +9,10 @@
 
 #include <gtest/gtest.h>
 
-#include "binnacle/analysis.hpp"
-#include "binnacle/angle.hpp"
-#include "binnacle/coefficients.hpp"
-#include "binnacle/simulator.hpp"
+#include "binnacle/core/analysis.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/core/coefficients.hpp"
+#include "binnacle/ship/simulator.hpp"
 
 namespace {
 

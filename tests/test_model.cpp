@@ -12,11 +12,11 @@
 
 #include "random_ship.hpp"
 
-#include "binnacle/angle.hpp"
-#include "binnacle/coefficients.hpp"
-#include "binnacle/error.hpp"
-#include "binnacle/model.hpp"
-#include "binnacle/simulator.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/core/coefficients.hpp"
+#include "binnacle/core/error.hpp"
+#include "binnacle/core/model.hpp"
+#include "binnacle/ship/simulator.hpp"
 
 namespace {
 

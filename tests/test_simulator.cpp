@@ -10,9 +10,9 @@
 
 #include <gtest/gtest.h>
 
-#include "binnacle/angle.hpp"
-#include "binnacle/error.hpp"
-#include "binnacle/simulator.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/core/error.hpp"
+#include "binnacle/ship/simulator.hpp"
 
 namespace {
 

@@ -11,10 +11,10 @@
 
 #include <gtest/gtest.h>
 
-#include "binnacle/angle.hpp"
-#include "binnacle/error.hpp"
-#include "binnacle/simulator.hpp"
-#include "binnacle/swing_csv.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/core/error.hpp"
+#include "binnacle/ship/simulator.hpp"
+#include "binnacle/core/swing_csv.hpp"
 
 namespace {
 

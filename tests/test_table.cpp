@@ -10,10 +10,10 @@
 
 #include "random_ship.hpp"
 
-#include "binnacle/angle.hpp"
-#include "binnacle/error.hpp"
-#include "binnacle/simulator.hpp"
-#include "binnacle/table.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/core/error.hpp"
+#include "binnacle/ship/simulator.hpp"
+#include "binnacle/core/table.hpp"
 
 namespace {
 

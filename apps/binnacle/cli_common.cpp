@@ -19,9 +19,9 @@
 
 #include <fmt/format.h>
 
-#include "binnacle/angle.hpp"
-#include "binnacle/error.hpp"
-#include "binnacle/geomagnetism.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/core/error.hpp"
+#include "binnacle/sea/geomagnetism.hpp"
 
 namespace binnacle::cli {
 
@@ -266,8 +266,8 @@ void describe(CLI::App& app, const std::string& examples) { app.footer("\nExampl
 
 #include <sstream>
 
-#include "binnacle/analysis.hpp"
-#include "binnacle/swing_csv.hpp"
+#include "binnacle/core/analysis.hpp"
+#include "binnacle/core/swing_csv.hpp"
 
 namespace binnacle::cli {
 

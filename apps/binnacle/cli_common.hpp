@@ -10,9 +10,9 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "binnacle/bearing.hpp"
-#include "binnacle/coefficients.hpp"
-#include "binnacle/error.hpp"
+#include "binnacle/sea/bearing.hpp"
+#include "binnacle/core/coefficients.hpp"
+#include "binnacle/core/error.hpp"
 
 namespace binnacle::cli {
 

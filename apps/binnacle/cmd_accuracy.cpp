@@ -8,9 +8,9 @@
 
 #include <fmt/format.h>
 
-#include "binnacle/angle.hpp"
-#include "binnacle/model.hpp"
-#include "binnacle/svg_plot.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/core/model.hpp"
+#include "binnacle/render/svg_plot.hpp"
 #include "commands.hpp"
 #include "single_course_inputs.hpp"
 

@@ -9,10 +9,10 @@
 
 #include <fmt/format.h>
 
-#include "binnacle/angle.hpp"
-#include "binnacle/geomagnetism.hpp"
-#include "binnacle/record.hpp"
-#include "binnacle/swing_csv.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/sea/geomagnetism.hpp"
+#include "binnacle/record/record.hpp"
+#include "binnacle/core/swing_csv.hpp"
 #include "binnacle/version.hpp"
 #include "commands.hpp"
 #include "single_course_inputs.hpp"

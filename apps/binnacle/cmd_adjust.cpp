@@ -13,10 +13,10 @@
 
 #include <fmt/format.h>
 
-#include "binnacle/adjustment.hpp"
-#include "binnacle/angle.hpp"
-#include "binnacle/simulated_adjuster.hpp"
-#include "binnacle/table.hpp"
+#include "binnacle/ship/adjustment.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/simulation/simulated_adjuster.hpp"
+#include "binnacle/core/table.hpp"
 #include "commands.hpp"
 #include "ship_input.hpp"
 

@@ -5,10 +5,10 @@
 
 #include <fmt/format.h>
 
-#include "binnacle/analysis.hpp"
-#include "binnacle/angle.hpp"
-#include "binnacle/swing_csv.hpp"
-#include "binnacle/table.hpp"
+#include "binnacle/core/analysis.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/core/swing_csv.hpp"
+#include "binnacle/core/table.hpp"
 #include "binnacle/version.hpp"
 #include "commands.hpp"
 #include "report.hpp"

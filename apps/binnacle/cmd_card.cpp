@@ -6,8 +6,8 @@
 
 #include <fmt/format.h>
 
-#include "binnacle/deviation_card.hpp"
-#include "binnacle/record.hpp"
+#include "binnacle/render/deviation_card.hpp"
+#include "binnacle/record/record.hpp"
 #include "commands.hpp"
 #include "single_course_inputs.hpp"
 

@@ -1,8 +1,8 @@
 // binnacle convert: compass ↔ magnetic ↔ true on the deviation curve, and exact ↔ approximate coefficients.
 #include <fmt/format.h>
 
-#include "binnacle/angle.hpp"
-#include "binnacle/conversion.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/core/conversion.hpp"
 #include "commands.hpp"
 
 namespace binnacle::cli {

@@ -6,10 +6,10 @@
 
 #include <fmt/format.h>
 
-#include "binnacle/angle.hpp"
-#include "binnacle/correction.hpp"
-#include "binnacle/geomagnetism.hpp"
-#include "binnacle/latitude.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/ship/correction.hpp"
+#include "binnacle/sea/geomagnetism.hpp"
+#include "binnacle/sea/latitude.hpp"
 #include "commands.hpp"
 #include "corrector_input.hpp"
 #include "report.hpp"

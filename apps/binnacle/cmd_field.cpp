@@ -5,8 +5,8 @@
 
 #include <fmt/format.h>
 
-#include "binnacle/angle.hpp"
-#include "binnacle/geomagnetism.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/sea/geomagnetism.hpp"
 #include "commands.hpp"
 
 namespace binnacle::cli {

@@ -22,16 +22,16 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "binnacle/angle.hpp"
-#include "binnacle/error.hpp"
-#include "binnacle/geomagnetism.hpp"
-#include "binnacle/heading_output.hpp"
-#include "binnacle/heading_reference.hpp"
-#include "binnacle/model.hpp"
-#include "binnacle/monitor.hpp"
-#include "binnacle/nmea.hpp"
-#include "binnacle/nmea_source.hpp"
-#include "binnacle/record.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/core/error.hpp"
+#include "binnacle/sea/geomagnetism.hpp"
+#include "binnacle/nmea/heading_output.hpp"
+#include "binnacle/sea/heading_reference.hpp"
+#include "binnacle/core/model.hpp"
+#include "binnacle/monitor/monitor.hpp"
+#include "binnacle/nmea/nmea.hpp"
+#include "binnacle/nmea_io/nmea_source.hpp"
+#include "binnacle/record/record.hpp"
 #include "commands.hpp"
 #include "single_course_inputs.hpp"
 

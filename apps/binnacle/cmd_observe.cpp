@@ -12,13 +12,13 @@
 
 #include <fmt/format.h>
 
-#include "binnacle/angle.hpp"
-#include "binnacle/bearing.hpp"
-#include "binnacle/geomagnetism.hpp"
-#include "binnacle/heading_reference.hpp"
-#include "binnacle/observation.hpp"
-#include "binnacle/sun.hpp"
-#include "binnacle/swing_csv.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/sea/bearing.hpp"
+#include "binnacle/sea/geomagnetism.hpp"
+#include "binnacle/sea/heading_reference.hpp"
+#include "binnacle/core/observation.hpp"
+#include "binnacle/sea/sun.hpp"
+#include "binnacle/core/swing_csv.hpp"
 #include "commands.hpp"
 
 namespace binnacle::cli {

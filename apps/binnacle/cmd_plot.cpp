@@ -7,11 +7,11 @@
 
 #include <fmt/format.h>
 
-#include "binnacle/analysis.hpp"
-#include "binnacle/angle.hpp"
-#include "binnacle/pictures.hpp"
-#include "binnacle/record.hpp"
-#include "binnacle/swing_csv.hpp"
+#include "binnacle/core/analysis.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/render/pictures.hpp"
+#include "binnacle/record/record.hpp"
+#include "binnacle/core/swing_csv.hpp"
 #include "commands.hpp"
 #include "single_course_inputs.hpp"
 

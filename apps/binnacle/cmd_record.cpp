@@ -4,11 +4,11 @@
 
 #include <fmt/format.h>
 
-#include "binnacle/analysis.hpp"
-#include "binnacle/angle.hpp"
-#include "binnacle/correction.hpp"
-#include "binnacle/record.hpp"
-#include "binnacle/swing_csv.hpp"
+#include "binnacle/core/analysis.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/ship/correction.hpp"
+#include "binnacle/record/record.hpp"
+#include "binnacle/core/swing_csv.hpp"
 #include "commands.hpp"
 #include "corrector_input.hpp"
 #include "report.hpp"

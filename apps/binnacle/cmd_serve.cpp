@@ -18,7 +18,7 @@
 #include <fmt/format.h>
 #include <httplib.h>
 
-#include "binnacle/record.hpp"
+#include "binnacle/record/record.hpp"
 #include "binnacle/version.hpp"
 #include "commands.hpp"
 #include "web_assets.hpp"

@@ -1,5 +1,5 @@
 // binnacle simulate: a swing of a Poisson ship, as the CSV that analyze reads; and with --nmea, a whole
-// simulated voyage as an NMEA 0183 log (binnacle/voyage.hpp, docs/voyage.md).
+// simulated voyage as an NMEA 0183 log (binnacle/simulation/voyage.hpp, docs/voyage.md).
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -14,12 +14,12 @@
 
 #include <fmt/format.h>
 
-#include "binnacle/angle.hpp"
-#include "binnacle/geomagnetism.hpp"
-#include "binnacle/simulator.hpp"
-#include "binnacle/sun.hpp"
-#include "binnacle/swing_csv.hpp"
-#include "binnacle/voyage.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/sea/geomagnetism.hpp"
+#include "binnacle/ship/simulator.hpp"
+#include "binnacle/sea/sun.hpp"
+#include "binnacle/core/swing_csv.hpp"
+#include "binnacle/simulation/voyage.hpp"
 #include "commands.hpp"
 #include "ship_input.hpp"
 

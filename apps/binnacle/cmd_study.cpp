@@ -1,7 +1,7 @@
 // binnacle study single-course: the verification study of docs/single-course.md, reproducible.
 #include <fmt/format.h>
 
-#include "binnacle/study.hpp"
+#include "binnacle/simulation/study.hpp"
 #include "commands.hpp"
 
 namespace binnacle::cli {

@@ -5,9 +5,9 @@
 
 #include <fmt/format.h>
 
-#include "binnacle/angle.hpp"
-#include "binnacle/geomagnetism.hpp"
-#include "binnacle/sun.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/sea/geomagnetism.hpp"
+#include "binnacle/sea/sun.hpp"
 #include "commands.hpp"
 
 namespace binnacle::cli {

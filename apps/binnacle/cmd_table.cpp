@@ -1,7 +1,7 @@
 // binnacle table: the residual deviation table from coefficients, an analysis or a swing.
 #include <fmt/format.h>
 
-#include "binnacle/table.hpp"
+#include "binnacle/core/table.hpp"
 #include "commands.hpp"
 #include "report.hpp"
 

@@ -1,7 +1,7 @@
 // The subcommands of the binnacle CLI. Each adds itself to the app and returns what to run.
 #pragma once
 
-#include "binnacle/error.hpp"
+#include "binnacle/core/error.hpp"
 #include "cli_common.hpp"
 
 namespace binnacle::cli {

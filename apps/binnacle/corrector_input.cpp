@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-#include "binnacle/error.hpp"
+#include "binnacle/core/error.hpp"
 #include "cli_common.hpp"
 
 namespace binnacle::cli {

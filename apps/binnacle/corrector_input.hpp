@@ -29,9 +29,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "binnacle/correction.hpp"
-#include "binnacle/correctors.hpp"
-#include "binnacle/error.hpp"
+#include "binnacle/ship/correction.hpp"
+#include "binnacle/ship/correctors.hpp"
+#include "binnacle/core/error.hpp"
 
 namespace binnacle::cli {
 

@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "binnacle/error.hpp"
+#include "binnacle/core/error.hpp"
 #include "binnacle/version.hpp"
 #include "commands.hpp"
 

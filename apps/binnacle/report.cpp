@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "binnacle/angle.hpp"
+#include "binnacle/core/angle.hpp"
 
 namespace binnacle::cli {
 

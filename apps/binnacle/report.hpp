@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "binnacle/table.hpp"
+#include "binnacle/core/table.hpp"
 
 namespace binnacle::cli {
 

@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "binnacle/error.hpp"
+#include "binnacle/core/error.hpp"
 #include "cli_common.hpp"
 
 namespace binnacle::cli {

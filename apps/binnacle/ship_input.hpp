@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "binnacle/heel.hpp"
+#include "binnacle/ship/heel.hpp"
 
 namespace binnacle::cli {
 

@@ -6,8 +6,8 @@
 
 #include <fmt/format.h>
 
-#include "binnacle/error.hpp"
-#include "binnacle/record.hpp"
+#include "binnacle/core/error.hpp"
+#include "binnacle/record/record.hpp"
 #include "commands.hpp"
 
 namespace binnacle::cli {

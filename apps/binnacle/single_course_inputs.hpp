@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "binnacle/accuracy.hpp"
-#include "binnacle/directive_force.hpp"
-#include "binnacle/record.hpp"
-#include "binnacle/single_course.hpp"
+#include "binnacle/single_course/accuracy.hpp"
+#include "binnacle/single_course/directive_force.hpp"
+#include "binnacle/record/record.hpp"
+#include "binnacle/single_course/single_course.hpp"
 #include "cli_common.hpp"
 
 namespace binnacle::cli {

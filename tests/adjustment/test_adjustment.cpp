@@ -6,10 +6,10 @@
 
 #include <gtest/gtest.h>
 
-#include "binnacle/adjustment.hpp"
-#include "binnacle/angle.hpp"
-#include "binnacle/error.hpp"
-#include "binnacle/simulator.hpp"
+#include "binnacle/ship/adjustment.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/core/error.hpp"
+#include "binnacle/ship/simulator.hpp"
 
 namespace binnacle {
 namespace {

@@ -9,11 +9,11 @@
 
 #include <gtest/gtest.h>
 
-#include "binnacle/adjustment.hpp"
-#include "binnacle/angle.hpp"
-#include "binnacle/heel.hpp"
-#include "binnacle/simulated_adjuster.hpp"
-#include "binnacle/table.hpp"
+#include "binnacle/ship/adjustment.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/ship/heel.hpp"
+#include "binnacle/simulation/simulated_adjuster.hpp"
+#include "binnacle/core/table.hpp"
 #include "test_scale.hpp"
 
 namespace binnacle {

@@ -22,10 +22,10 @@
 #include <string>
 #include <vector>
 
-#include "binnacle/deviation_card.hpp"
-#include "binnacle/error.hpp"
-#include "binnacle/record.hpp"
-#include "binnacle/simulator.hpp"
+#include "binnacle/render/deviation_card.hpp"
+#include "binnacle/core/error.hpp"
+#include "binnacle/record/record.hpp"
+#include "binnacle/ship/simulator.hpp"
 #include "cli_harness.hpp"
 
 namespace binnacle::clitest {

@@ -7,10 +7,10 @@
 
 #include <gtest/gtest.h>
 
-#include "binnacle/angle.hpp"
-#include "binnacle/correctors.hpp"
-#include "binnacle/heel.hpp"
-#include "binnacle/simulator.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/ship/correctors.hpp"
+#include "binnacle/ship/heel.hpp"
+#include "binnacle/ship/simulator.hpp"
 #include "cli_harness.hpp"
 
 namespace {

@@ -15,14 +15,14 @@
 
 #include <gtest/gtest.h>
 
-#include "binnacle/analysis.hpp"
-#include "binnacle/angle.hpp"
-#include "binnacle/correction.hpp"
-#include "binnacle/correctors.hpp"
-#include "binnacle/error.hpp"
-#include "binnacle/heel.hpp"
-#include "binnacle/latitude.hpp"
-#include "binnacle/simulator.hpp"
+#include "binnacle/core/analysis.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/ship/correction.hpp"
+#include "binnacle/ship/correctors.hpp"
+#include "binnacle/core/error.hpp"
+#include "binnacle/ship/heel.hpp"
+#include "binnacle/sea/latitude.hpp"
+#include "binnacle/ship/simulator.hpp"
 #include "random_ship.hpp"
 
 namespace {

@@ -14,13 +14,13 @@
 
 #include <gtest/gtest.h>
 
-#include "binnacle/angle.hpp"
-#include "binnacle/correctors.hpp"
-#include "binnacle/error.hpp"
-#include "binnacle/heel.hpp"
-#include "binnacle/latitude.hpp"
-#include "binnacle/model.hpp"
-#include "binnacle/simulator.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/ship/correctors.hpp"
+#include "binnacle/core/error.hpp"
+#include "binnacle/ship/heel.hpp"
+#include "binnacle/sea/latitude.hpp"
+#include "binnacle/core/model.hpp"
+#include "binnacle/ship/simulator.hpp"
 #include "random_ship.hpp"
 
 namespace {

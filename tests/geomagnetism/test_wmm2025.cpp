@@ -11,8 +11,8 @@
 
 #include <gtest/gtest.h>
 
-#include "binnacle/error.hpp"
-#include "binnacle/geomagnetism.hpp"
+#include "binnacle/core/error.hpp"
+#include "binnacle/sea/geomagnetism.hpp"
 
 namespace {
 

@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "binnacle/geomagnetism.hpp"
-#include "binnacle/latitude.hpp"
-#include "binnacle/simulator.hpp"
+#include "binnacle/sea/geomagnetism.hpp"
+#include "binnacle/sea/latitude.hpp"
+#include "binnacle/ship/simulator.hpp"
 
 namespace binnacle::lattest {
 

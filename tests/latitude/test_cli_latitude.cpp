@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "binnacle/angle.hpp"
+#include "binnacle/core/angle.hpp"
 #include "cli_harness.hpp"
 #include "latitude_fixture.hpp"
 

@@ -5,10 +5,10 @@
 
 #include <gtest/gtest.h>
 
-#include "binnacle/angle.hpp"
-#include "binnacle/error.hpp"
-#include "binnacle/model.hpp"
-#include "binnacle/table.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/core/error.hpp"
+#include "binnacle/core/model.hpp"
+#include "binnacle/core/table.hpp"
 #include "latitude_fixture.hpp"
 #include "random_ship.hpp"
 

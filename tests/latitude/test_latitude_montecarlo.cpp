@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "binnacle/angle.hpp"
+#include "binnacle/core/angle.hpp"
 #include "latitude_fixture.hpp"
 
 namespace {

@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "binnacle/angle.hpp"
-#include "binnacle/error.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/core/error.hpp"
 #include "latitude_fixture.hpp"
 
 namespace {

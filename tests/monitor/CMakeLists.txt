@@ -1,4 +1,4 @@
-# The deviation monitor (binnacle/monitor.hpp): observations, estimation, alarms and report, driven by NMEA
+# The deviation monitor (binnacle/monitor/monitor.hpp): observations, estimation, alarms and report, driven by NMEA
 # sentences of a simulated voyage (the Poisson ship of simulator.hpp is the referee).
 add_executable(binnacle_monitor_tests
   test_monitor_observations.cpp

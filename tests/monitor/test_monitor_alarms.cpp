@@ -6,9 +6,9 @@
 #include <nlohmann/json.hpp>
 
 #include "test_scale.hpp"
-#include "binnacle/error.hpp"
-#include "binnacle/model.hpp"
-#include "binnacle/monitor.hpp"
+#include "binnacle/core/error.hpp"
+#include "binnacle/core/model.hpp"
+#include "binnacle/monitor/monitor.hpp"
 #include "voyage.hpp"
 
 namespace binnacle {

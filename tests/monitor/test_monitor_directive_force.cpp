@@ -7,14 +7,14 @@
 
 #include <gtest/gtest.h>
 
-#include "binnacle/angle.hpp"
-#include "binnacle/coefficients.hpp"
-#include "binnacle/error.hpp"
-#include "binnacle/geomagnetism.hpp"
-#include "binnacle/monitor.hpp"
-#include "binnacle/nmea.hpp"
-#include "binnacle/nmea_source.hpp"
-#include "binnacle/voyage.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/core/coefficients.hpp"
+#include "binnacle/core/error.hpp"
+#include "binnacle/sea/geomagnetism.hpp"
+#include "binnacle/monitor/monitor.hpp"
+#include "binnacle/nmea/nmea.hpp"
+#include "binnacle/nmea_io/nmea_source.hpp"
+#include "binnacle/simulation/voyage.hpp"
 
 namespace binnacle {
 namespace {

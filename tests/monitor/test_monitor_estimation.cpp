@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "test_scale.hpp"
-#include "binnacle/monitor.hpp"
+#include "binnacle/monitor/monitor.hpp"
 #include "voyage.hpp"
 
 namespace binnacle {

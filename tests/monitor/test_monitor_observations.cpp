@@ -7,10 +7,10 @@
 
 #include <fmt/format.h>
 
-#include "binnacle/error.hpp"
-#include "binnacle/geomagnetism.hpp"
-#include "binnacle/model.hpp"
-#include "binnacle/monitor.hpp"
+#include "binnacle/core/error.hpp"
+#include "binnacle/sea/geomagnetism.hpp"
+#include "binnacle/core/model.hpp"
+#include "binnacle/monitor/monitor.hpp"
 #include "voyage.hpp"
 
 namespace binnacle {

@@ -9,9 +9,9 @@
 #include <random>
 #include <vector>
 
-#include "binnacle/angle.hpp"
-#include "binnacle/nmea.hpp"
-#include "binnacle/simulator.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/nmea/nmea.hpp"
+#include "binnacle/ship/simulator.hpp"
 
 namespace binnacle::testing {
 

@@ -1,4 +1,4 @@
-# The NMEA 0183 parser (binnacle/nmea.hpp): published example sentences with their sources, every field,
+# The NMEA 0183 parser (binnacle/nmea/nmea.hpp): published example sentences with their sources, every field,
 # null fields, E/W signs, the framing rules and options, hostile input (garbage, binary bytes, truncated
 # lines, wrong checksums, 1e400/nan/inf/1.2.3, thousands of commas), a 100 000-line random-bytes property
 # test, and a check that parsing a whole log allocates nothing.

@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-#include "binnacle/nmea.hpp"
+#include "binnacle/nmea/nmea.hpp"
 
 namespace nmea_test {
 

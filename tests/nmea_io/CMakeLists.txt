@@ -1,5 +1,5 @@
-# Where NMEA lines come from and where the corrected heading goes (binnacle/nmea_source.hpp,
-# binnacle/heading_output.hpp): files plain and gzip, the loggers' time stamps, UDP and TCP on loopback
+# Where NMEA lines come from and where the corrected heading goes (binnacle/nmea_io/nmea_source.hpp,
+# binnacle/nmea/heading_output.hpp): files plain and gzip, the loggers' time stamps, UDP and TCP on loopback
 # with hostile peers; HDG/HDT against published sentences, Signal K deltas; and `binnacle nmea` end to
 # end on simulated voyages (binnacle simulate --nmea).
 find_package(ZLIB REQUIRED)

@@ -22,7 +22,7 @@
 #include <nlohmann/json.hpp>
 #include <zlib.h>
 
-#include "binnacle/nmea.hpp"
+#include "binnacle/nmea/nmea.hpp"
 #include "cli_harness.hpp"
 #include "test_scale.hpp"
 

@@ -1,4 +1,4 @@
-// The corrected heading out (binnacle/heading_output.hpp): HDG and HDT checked against published
+// The corrected heading out (binnacle/nmea/heading_output.hpp): HDG and HDT checked against published
 // sentences and their checksums (computed independently, by XOR in Python), read back by the project's
 // parser; Signal K deltas with their paths and radians.
 #include <cmath>
@@ -7,9 +7,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "binnacle/error.hpp"
-#include "binnacle/heading_output.hpp"
-#include "binnacle/nmea.hpp"
+#include "binnacle/core/error.hpp"
+#include "binnacle/nmea/heading_output.hpp"
+#include "binnacle/nmea/nmea.hpp"
 
 namespace binnacle::nmea {
 namespace {

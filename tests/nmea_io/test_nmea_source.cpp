@@ -1,4 +1,4 @@
-// The NMEA sources (binnacle/nmea_source.hpp): source names, the loggers' time stamps (checked against
+// The NMEA sources (binnacle/nmea_io/nmea_source.hpp): source names, the loggers' time stamps (checked against
 // calendar.timegm values computed independently), files plain and gzip (written by zlib, the referee),
 // long lines, a truncated gzip, and UDP and TCP on 127.0.0.1 with peers that flood, send 64 KB
 // datagrams and disconnect.
@@ -19,9 +19,9 @@
 #include <gtest/gtest.h>
 #include <zlib.h>
 
-#include "binnacle/error.hpp"
-#include "binnacle/nmea.hpp"
-#include "binnacle/nmea_source.hpp"
+#include "binnacle/core/error.hpp"
+#include "binnacle/nmea/nmea.hpp"
+#include "binnacle/nmea_io/nmea_source.hpp"
 
 namespace binnacle::nmea {
 namespace {

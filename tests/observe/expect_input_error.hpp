@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "binnacle/error.hpp"
+#include "binnacle/core/error.hpp"
 
 namespace binnacle::testing {
 

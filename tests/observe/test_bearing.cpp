@@ -1,4 +1,4 @@
-// Bearings and leading lines (binnacle/bearing.hpp): independent geometry of the WGS84 geodesics, and
+// Bearings and leading lines (binnacle/sea/bearing.hpp): independent geometry of the WGS84 geodesics, and
 // observe_bearing / observe_leading_line on hand-constructed cases whose answers are worked out here
 // from first principles (meridians, the equator, Clairaut's relation), not with the code under test.
 // The published geodesic test data are in test_geodesic_published.cpp.
@@ -12,8 +12,8 @@
 #include <optional>
 #include <string>
 
-#include "binnacle/bearing.hpp"
-#include "binnacle/error.hpp"
+#include "binnacle/sea/bearing.hpp"
+#include "binnacle/core/error.hpp"
 
 namespace {
 

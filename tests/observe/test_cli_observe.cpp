@@ -23,12 +23,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "binnacle/angle.hpp"
-#include "binnacle/coefficients.hpp"
-#include "binnacle/geomagnetism.hpp"
-#include "binnacle/observation.hpp"
-#include "binnacle/simulator.hpp"
-#include "binnacle/swing_csv.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/core/coefficients.hpp"
+#include "binnacle/sea/geomagnetism.hpp"
+#include "binnacle/core/observation.hpp"
+#include "binnacle/ship/simulator.hpp"
+#include "binnacle/core/swing_csv.hpp"
 #include "cli_harness.hpp"
 
 namespace {

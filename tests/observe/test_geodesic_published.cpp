@@ -37,7 +37,7 @@
 #include <string>
 #include <vector>
 
-#include "binnacle/bearing.hpp"
+#include "binnacle/sea/bearing.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-// Heading references (binnacle/heading_reference.hpp): gyro with its known error, the gyro-error
+// Heading references (binnacle/sea/heading_reference.hpp): gyro with its known error, the gyro-error
 // notation, GNSS heading and the course over ground, on hand-computed cases.
 //
 //   true heading = gyro + gyro error ("low"/E positive, "high"/W negative)
@@ -13,8 +13,8 @@
 #include <optional>
 #include <string>
 
-#include "binnacle/error.hpp"
-#include "binnacle/heading_reference.hpp"
+#include "binnacle/core/error.hpp"
+#include "binnacle/sea/heading_reference.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-# The pictures (binnacle/pictures.hpp, `binnacle plot`): well-formed SVG (xmllint), real text, and every
+# The pictures (binnacle/render/pictures.hpp, `binnacle plot`): well-formed SVG (xmllint), real text, and every
 # plotted datum refereed independently: the Poisson simulator for the curves, the 60° construction for the
 # Napier diagram, the seed's eq. (16) in closed form for the accuracy, dates computed here for the history.
 binnacle_cli_test_suite(binnacle_pictures_tests pictures 300

@@ -6,9 +6,9 @@
 
 #include <gtest/gtest.h>
 
-#include "binnacle/error.hpp"
-#include "binnacle/pictures.hpp"
-#include "binnacle/simulator.hpp"
+#include "binnacle/core/error.hpp"
+#include "binnacle/render/pictures.hpp"
+#include "binnacle/ship/simulator.hpp"
 #include "svg_test_util.hpp"
 
 namespace binnacle::pictest {

@@ -7,8 +7,8 @@
 
 #include <gtest/gtest.h>
 
-#include "binnacle/error.hpp"
-#include "binnacle/pictures.hpp"
+#include "binnacle/core/error.hpp"
+#include "binnacle/render/pictures.hpp"
 #include "svg_test_util.hpp"
 
 namespace binnacle::pictest {

@@ -17,7 +17,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "binnacle/record.hpp"
+#include "binnacle/record/record.hpp"
 
 namespace binnacle::rectest {
 

@@ -16,7 +16,7 @@
 #include <thread>
 #include <vector>
 
-#include "binnacle/error.hpp"
+#include "binnacle/core/error.hpp"
 #include "record_test_util.hpp"
 
 namespace binnacle::rectest {

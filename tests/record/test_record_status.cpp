@@ -2,7 +2,7 @@
 #include <string>
 #include <vector>
 
-#include "binnacle/error.hpp"
+#include "binnacle/core/error.hpp"
 #include "record_test_util.hpp"
 
 namespace binnacle::rectest {

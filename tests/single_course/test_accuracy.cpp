@@ -17,11 +17,11 @@
 
 #include <gtest/gtest.h>
 
-#include "binnacle/accuracy.hpp"
-#include "binnacle/angle.hpp"
-#include "binnacle/error.hpp"
-#include "binnacle/simulator.hpp"
-#include "binnacle/single_course.hpp"
+#include "binnacle/single_course/accuracy.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/core/error.hpp"
+#include "binnacle/ship/simulator.hpp"
+#include "binnacle/single_course/single_course.hpp"
 
 namespace {
 

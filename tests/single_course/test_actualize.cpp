@@ -14,10 +14,10 @@
 
 #include <gtest/gtest.h>
 
-#include "binnacle/angle.hpp"
-#include "binnacle/error.hpp"
-#include "binnacle/simulator.hpp"
-#include "binnacle/single_course.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/core/error.hpp"
+#include "binnacle/ship/simulator.hpp"
+#include "binnacle/single_course/single_course.hpp"
 
 namespace {
 

@@ -22,8 +22,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "binnacle/angle.hpp"
-#include "binnacle/simulator.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/ship/simulator.hpp"
 
 #ifndef BINNACLE_EXE
 #error "BINNACLE_EXE must be defined by the build"

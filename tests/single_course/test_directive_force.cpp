@@ -6,10 +6,10 @@
 
 #include <gtest/gtest.h>
 
-#include "binnacle/angle.hpp"
-#include "binnacle/directive_force.hpp"
-#include "binnacle/error.hpp"
-#include "binnacle/simulator.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/single_course/directive_force.hpp"
+#include "binnacle/core/error.hpp"
+#include "binnacle/ship/simulator.hpp"
 
 namespace {
 

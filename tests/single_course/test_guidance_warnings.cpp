@@ -12,9 +12,9 @@
 
 #include <gtest/gtest.h>
 
-#include "binnacle/angle.hpp"
-#include "binnacle/simulator.hpp"
-#include "binnacle/single_course.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/ship/simulator.hpp"
+#include "binnacle/single_course/single_course.hpp"
 
 namespace {
 

@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "binnacle/error.hpp"
-#include "binnacle/svg_plot.hpp"
+#include "binnacle/core/error.hpp"
+#include "binnacle/render/svg_plot.hpp"
 
 namespace {
 

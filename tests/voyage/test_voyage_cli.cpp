@@ -9,9 +9,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "binnacle/angle.hpp"
-#include "binnacle/nmea.hpp"
-#include "binnacle/voyage.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/nmea/nmea.hpp"
+#include "binnacle/simulation/voyage.hpp"
 #include "cli_harness.hpp"
 
 namespace {

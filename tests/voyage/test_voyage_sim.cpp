@@ -1,4 +1,4 @@
-// The voyage simulator (binnacle/voyage.hpp) against independent referees: the project's NMEA parser for
+// The voyage simulator (binnacle/simulation/voyage.hpp) against independent referees: the project's NMEA parser for
 // every line; the Poisson simulator (heel.hpp on_magnetic_course) and WMM2025 (geomagnetism.hpp), both
 // evaluated here from the truth's position and time, for the compass, the gyro and the variation;
 // GeographicLib's geodesics (bearing.hpp) for the track; finite differences for the rate of turn.
@@ -13,13 +13,13 @@
 
 #include <gtest/gtest.h>
 
-#include "binnacle/angle.hpp"
-#include "binnacle/bearing.hpp"
-#include "binnacle/error.hpp"
-#include "binnacle/geomagnetism.hpp"
-#include "binnacle/heel.hpp"
-#include "binnacle/nmea.hpp"
-#include "binnacle/voyage.hpp"
+#include "binnacle/core/angle.hpp"
+#include "binnacle/sea/bearing.hpp"
+#include "binnacle/core/error.hpp"
+#include "binnacle/sea/geomagnetism.hpp"
+#include "binnacle/ship/heel.hpp"
+#include "binnacle/nmea/nmea.hpp"
+#include "binnacle/simulation/voyage.hpp"
 
 namespace {
 

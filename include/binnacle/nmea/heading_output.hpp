@@ -1,0 +1,51 @@
+// binnacle/nmea/heading_output.hpp -- the corrected heading going back out to the bridge: NMEA 0183 HDG with
+// its deviation and variation fields filled from the current table, HDT, and Signal K delta messages
+// (docs/nmea.md, "Output").
+//
+//   $HCHDG,x.x,y.y,a,z.z,b*hh<CR><LF>   compass (magnetic sensor) heading, deviation E/W, variation E/W
+//   $HCHDT,x.x,T*hh<CR><LF>             true heading = compass + deviation + variation
+// The checksum is the XOR of every character between '$' and '*', two upper-case hex digits (NMEA 0183
+// §5.3.1). Angles are written with one decimal (the sensors' resolution), headings in [0, 360).
+//
+// Signal K (signalk.org, specification 1.7, "Delta format"): one JSON object
+//   {"context":"vessels.self","updates":[{"source":{"label":"binnacle"},"timestamp":"…Z",
+//     "values":[{"path":"navigation.headingMagnetic","value":…}, …]}]}
+// with every angle in radians (Signal K's unit), east positive, headings in [0, 2π).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace binnacle::nmea {
+
+/// "HCHDG,…" → "$HCHDG,…*hh\r\n" (the checksum is nmea.hpp's). The body must not hold '$', '*', CR or LF (not checked: callers
+/// build it from numbers).
+std::string with_checksum(std::string_view body);
+
+/// HDG from the compass heading (degrees, any value: reduced to [0, 360)) and, when known, the deviation
+/// and the variation (degrees, east positive); an absent value leaves its two fields null. `talker` is
+/// two characters ("HC" magnetic compass). Throws InputError for a non-finite angle or a talker that is
+/// not two upper-case letters or digits.
+std::string format_hdg(std::string_view talker, double compass_heading_deg, std::optional<double> deviation_deg,
+                       std::optional<double> variation_deg);
+
+/// HDT from the true heading (degrees, reduced to [0, 360)).
+std::string format_hdt(std::string_view talker, double true_heading_deg);
+
+/// One Signal K delta with whatever is known (degrees in, radians out). `timestamp_iso` is the UTC time
+/// in ISO 8601 ("2026-06-01T12:00:00.100Z"); empty leaves the timestamp out (the server stamps it).
+/// Returns the JSON text, one line, without a newline.
+struct SignalKHeading {
+    std::optional<double> heading_magnetic_deg;    ///< navigation.headingMagnetic (compass + deviation)
+    std::optional<double> heading_true_deg;        ///< navigation.headingTrue
+    std::optional<double> magnetic_deviation_deg;  ///< navigation.magneticDeviation
+    std::optional<double> magnetic_variation_deg;  ///< navigation.magneticVariation
+};
+std::string signalk_delta(const SignalKHeading& values, std::string_view timestamp_iso,
+                          std::string_view source_label = "binnacle");
+
+/// The ISO 8601 UTC text of a Unix time, with milliseconds: 1780315200.1 → "2026-06-01T12:00:00.100Z".
+std::string iso8601_utc(double unix_seconds);
+
+}  // namespace binnacle::nmea

@@ -1,0 +1,127 @@
+// The corrected heading out: NMEA HDG/HDT and Signal K deltas (binnacle/nmea/heading_output.hpp).
+#include "binnacle/nmea/heading_output.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "binnacle/core/error.hpp"
+#include "binnacle/nmea/nmea.hpp"
+
+namespace binnacle::nmea {
+namespace {
+
+void check_talker(std::string_view talker) {
+    const bool ok = talker.size() == 2 && std::all_of(talker.begin(), talker.end(), [](char c) {
+                        return (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+                    });
+    if (!ok) throw InputError("a talker is two upper-case letters or digits, e.g. HC", std::string(talker.substr(0, 8)), 0, "talker");
+}
+
+void check_angle(double v, const char* field) {
+    if (!std::isfinite(v)) throw InputError("the angle must be a finite number of degrees", "", 0, field);
+}
+
+/// Reduced to [0, 360) after rounding to the 0.1° written, so 359.96 is written 0.0, not 360.0.
+double heading_to_write(double deg) {
+    double h = std::round(std::fmod(deg, 360.0) * 10.0) / 10.0;
+    if (h < 0) h += 360.0;
+    if (h >= 360.0) h -= 360.0;
+    return h;
+}
+
+double wrap_2pi(double rad) {
+    double r = std::fmod(rad, 2 * std::numbers::pi);
+    if (r < 0) r += 2 * std::numbers::pi;
+    return r;
+}
+
+}  // namespace
+
+std::string with_checksum(std::string_view body) {
+    std::string s;
+    s.reserve(body.size() + 6);
+    s.push_back('$');
+    s.append(body);
+    s.append(fmt::format("*{:02X}\r\n", static_cast<unsigned>(checksum(body))));
+    return s;
+}
+
+std::string format_hdg(std::string_view talker, double compass_heading_deg, std::optional<double> deviation_deg,
+                       std::optional<double> variation_deg) {
+    check_talker(talker);
+    check_angle(compass_heading_deg, "heading");
+    std::string body(talker);
+    body.append(fmt::format("HDG,{:.1f},", heading_to_write(compass_heading_deg)));
+    auto signed_field = [&](std::optional<double> v, const char* field) {
+        if (!v) {
+            body.append(",");
+            return;
+        }
+        check_angle(*v, field);
+        if (std::fabs(*v) > 180) throw InputError("a deviation or variation is at most 180°", "", 0, field);
+        const double r = std::round(*v * 10.0) / 10.0;
+        body.append(fmt::format("{:.1f},{}", std::fabs(r), r < 0 ? 'W' : 'E'));
+    };
+    signed_field(deviation_deg, "deviation");
+    body.append(",");
+    signed_field(variation_deg, "variation");
+    return with_checksum(body);
+}
+
+std::string format_hdt(std::string_view talker, double true_heading_deg) {
+    check_talker(talker);
+    check_angle(true_heading_deg, "heading");
+    std::string body(talker);
+    body.append(fmt::format("HDT,{:.1f},T", heading_to_write(true_heading_deg)));
+    return with_checksum(body);
+}
+
+std::string signalk_delta(const SignalKHeading& v, std::string_view timestamp_iso, std::string_view source_label) {
+    constexpr double rad = std::numbers::pi / 180.0;
+    nlohmann::json values = nlohmann::json::array();
+    auto add = [&](const char* path, std::optional<double> deg, bool heading) {
+        if (!deg) return;
+        check_angle(*deg, path);
+        const double r = heading ? wrap_2pi(*deg * rad) : *deg * rad;
+        values.push_back({{"path", path}, {"value", r}});
+    };
+    add("navigation.headingMagnetic", v.heading_magnetic_deg, true);
+    add("navigation.headingTrue", v.heading_true_deg, true);
+    add("navigation.magneticDeviation", v.magnetic_deviation_deg, false);
+    add("navigation.magneticVariation", v.magnetic_variation_deg, false);
+    nlohmann::json update = {{"source", {{"label", std::string(source_label)}}}, {"values", values}};
+    if (!timestamp_iso.empty()) update["timestamp"] = std::string(timestamp_iso);
+    const nlohmann::json delta = {{"context", "vessels.self"}, {"updates", nlohmann::json::array({update})}};
+    return delta.dump();
+}
+
+std::string iso8601_utc(double unix_seconds) {
+    if (!std::isfinite(unix_seconds)) throw InputError("the time must be finite", "", 0, "time");
+    const double whole_ms = std::round(unix_seconds * 1000.0);
+    long long ms = static_cast<long long>(whole_ms);
+    long long days = ms >= 0 ? ms / 86400000 : -((-ms + 86399999) / 86400000);
+    long long rem = ms - days * 86400000;
+    // civil_from_days: H. Hinnant, "chrono-Compatible Low-Level Date Algorithms".
+    const long long z = days + 719468;
+    const long long era = (z >= 0 ? z : z - 146096) / 146097;
+    const unsigned doe = static_cast<unsigned>(z - era * 146097);
+    const unsigned yoe = (doe - doe / 1460 + doe / 36524 - doe / 146096) / 365;
+    const long long y = static_cast<long long>(yoe) + era * 400;
+    const unsigned doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    const unsigned mp = (5 * doy + 2) / 153;
+    const unsigned d = doy - (153 * mp + 2) / 5 + 1;
+    const unsigned m = mp < 10 ? mp + 3 : mp - 9;
+    const long long year = y + (m <= 2 ? 1 : 0);
+    const int hour = static_cast<int>(rem / 3600000);
+    rem %= 3600000;
+    const int minute = static_cast<int>(rem / 60000);
+    rem %= 60000;
+    return fmt::format("{:04d}-{:02d}-{:02d}T{:02d}:{:02d}:{:02d}.{:03d}Z", year, m, d, hour, minute,
+                       static_cast<int>(rem / 1000), static_cast<int>(rem % 1000));
+}
+
+}  // namespace binnacle::nmea
