@@ -1,10 +1,8 @@
-# Where NMEA lines come from and where the corrected heading goes (binnacle/nmea_io/nmea_source.hpp,
-# binnacle/nmea/heading_output.hpp): files plain and gzip, the loggers' time stamps, UDP and TCP on loopback
-# with hostile peers; HDG/HDT against published sentences, Signal K deltas; and `binnacle nmea` end to
-# end on simulated voyages (binnacle simulate --nmea).
-find_package(ZLIB REQUIRED)
-binnacle_cli_test_suite(binnacle_nmea_io_tests nmea 300
-  test_nmea_source.cpp
-  test_heading_output.cpp
-  test_cli_nmea.cpp)
-target_link_libraries(binnacle_nmea_io_tests PRIVATE ZLIB::ZLIB Threads::Threads fmt::fmt)
+# Where NMEA lines come from (binnacle/nmea_io/): files plain and gzip, the loggers' time stamps, UDP and
+# TCP on loopback with hostile peers; and `binnacle nmea` end to end on simulated voyages.
+binnacle_test_suite(binnacle_nmea_io_tests LABELS unit nmea_io TIMEOUT 300
+  SOURCES test_nmea_source.cpp
+  LINK ZLIB::ZLIB)
+binnacle_test_suite(binnacle_nmea_io_cli_tests LABELS cli nmea_io TIMEOUT 300
+  SOURCES test_cli_nmea.cpp
+  LINK ZLIB::ZLIB)

@@ -1,0 +1,18 @@
+# What the suites share, compiled once: the process runner and the CLI fixture (cli_harness), the random
+# ship (random_ship.hpp), the test scale of the sanitizer build (test_scale.hpp).
+add_library(binnacle_test_support STATIC cli_harness.cpp)
+target_include_directories(binnacle_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(binnacle_test_support PUBLIC
+  binnacle GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json Threads::Threads binnacle_warnings)
+# The same definitions for every suite, so that they can all reuse one precompiled header.
+target_compile_definitions(binnacle_test_support PUBLIC
+  BINNACLE_EXE="$<TARGET_FILE:binnacle_cli>"
+  BINNACLE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+  BINNACLE_WMM_DATA_DIR="${PROJECT_SOURCE_DIR}/data/wmm")
+# The test code itself is compiled at -O1 in the optimised builds: the library and the program under test
+# keep -O3 as shipped; the tests' own code is glue around them, and -O1 halves its compile time.
+target_compile_options(binnacle_test_support PUBLIC $<$<CONFIG:Release>:-O1>)
+# The headers nearly every test file includes, parsed once for all suites (tests/CMakeLists.txt reuses it).
+target_precompile_headers(binnacle_test_support PRIVATE
+  <algorithm> <cmath> <filesystem> <optional> <random> <string> <vector>
+  <gtest/gtest.h> <nlohmann/json.hpp> <fmt/format.h>)
