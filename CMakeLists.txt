@@ -69,7 +69,11 @@ add_executable(binnacle_cli
   ${CMAKE_CURRENT_BINARY_DIR}/generated/web_assets.cpp
 )
 set_target_properties(binnacle_cli PROPERTIES OUTPUT_NAME binnacle)
-# Every command file includes CLI11 and nlohmann-json: parse them once.
+# The program's own code is option parsing, checks and printing around the library's calls: -O1 in the
+# optimised builds (the library keeps -O3). CLI11 is header-only and every command file instantiates it,
+# which at -O3 costs two thirds of the program's compile time for no measurable gain at run time
+# (docs/performance.md). Every command file also includes CLI11 and nlohmann-json: parse them once.
+target_compile_options(binnacle_cli PRIVATE $<$<CONFIG:Release>:-O1>)
 target_precompile_headers(binnacle_cli PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <fmt/format.h>
   <functional> <optional> <string> <string_view> <vector>)
 target_link_libraries(binnacle_cli PRIVATE binnacle nlohmann_json::nlohmann_json CLI11::CLI11 binnacle_warnings Threads::Threads)
@@ -96,5 +100,22 @@ if(BINNACLE_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
-install(TARGETS binnacle_cli RUNTIME DESTINATION bin)
-install(DIRECTORY data/wmm/ DESTINATION share/binnacle/wmm FILES_MATCHING PATTERN "*.wmm" PATTERN "*.wmm.cof" PATTERN "README.md")
+# Install: the program, the WMM data it reads, and the library as a CMake package (find_package(binnacle)
+# gives binnacle::core … binnacle::render and binnacle::binnacle; tests/install builds a consumer with it).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS binnacle_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY data/wmm/ DESTINATION ${CMAKE_INSTALL_DATADIR}/binnacle/wmm
+  FILES_MATCHING PATTERN "*.wmm" PATTERN "*.wmm.cof" PATTERN "README.md")
+get_property(binnacle_subsystem_targets GLOBAL PROPERTY BINNACLE_SUBSYSTEMS)
+install(TARGETS ${binnacle_subsystem_targets} binnacle EXPORT binnacleTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/binnacle DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/binnacle/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/binnacle)
+install(EXPORT binnacleTargets NAMESPACE binnacle:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/binnacle)
+configure_package_config_file(cmake/binnacleConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/binnacleConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/binnacle)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/binnacleConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/binnacleConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/binnacleConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/binnacle)

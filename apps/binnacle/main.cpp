@@ -1,6 +1,9 @@
 // binnacle: the command-line tool. Exit 0 success, 1 failure, 2 bad input (one line on stderr naming the
 // input, line, field and reason).
+#include <algorithm>
 #include <exception>
+#include <iterator>
+#include <string_view>
 #include <iostream>
 #include <functional>
 #include <utility>
@@ -26,16 +29,34 @@ int main(int argc, char** argv) {
              "  binnacle status --vessel 9074729                      #   swing record, actualize, status\n"
              "Run 'binnacle COMMAND --help' for each command. Exit status: 0 ok, 1 failure, 2 bad input.");
     // Each command adds itself to the app; the one the user named runs. Add a command with one line here.
-    const std::vector<std::pair<CLI::App*, Runner>> commands = [&app] {
-        std::vector<std::pair<CLI::App*, Runner>> list;
-        for (auto add : {add_simulate, add_analyze, add_table, add_convert, add_actualize, add_accuracy, add_study,
-                         add_vessel, add_compass_cmd, add_swing, add_history, add_export, add_import, add_status,
-                         add_field, add_sun, add_observe, add_latitude, add_adjust, add_correct, add_nmea, add_plot, add_card, add_serve}) {
-            Runner run = add(app);
-            list.emplace_back(app.get_subcommands(std::function<bool(CLI::App*)>{}).back(), std::move(run));
+    // Building a command's options costs start-up time (CLI11 makes every option, validator and help text),
+    // so only the command named by the first argument is built in full; the others are added as bare
+    // names, so that the parse sees the same set of commands. Without a command name (binnacle --help,
+    // --version, a typo) every command is built, as the top-level help lists them all.
+    struct Command {
+        const char* name;
+        Runner (*add)(CLI::App&);
+    };
+    static constexpr Command table[] = {
+        {"simulate", add_simulate}, {"analyze", add_analyze},   {"table", add_table},     {"convert", add_convert},
+        {"actualize", add_actualize}, {"accuracy", add_accuracy}, {"study", add_study},   {"vessel", add_vessel},
+        {"compass", add_compass_cmd}, {"swing", add_swing},     {"history", add_history}, {"export", add_export},
+        {"import", add_import},       {"status", add_status},   {"field", add_field},     {"sun", add_sun},
+        {"observe", add_observe},     {"latitude", add_latitude}, {"adjust", add_adjust}, {"correct", add_correct},
+        {"nmea", add_nmea},           {"plot", add_plot},       {"card", add_card},       {"serve", add_serve},
+    };
+    const std::string_view named = argc > 1 ? std::string_view(argv[1]) : std::string_view();
+    const bool build_all = std::none_of(std::begin(table), std::end(table),
+                                        [&](const Command& c) { return named == c.name; });
+    std::vector<std::pair<CLI::App*, Runner>> commands;
+    for (const Command& c : table) {
+        if (build_all || named == c.name) {
+            Runner run = c.add(app);
+            commands.emplace_back(app.get_subcommands(std::function<bool(CLI::App*)>{}).back(), std::move(run));
+        } else {
+            app.add_subcommand(c.name);
         }
-        return list;
-    }();
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

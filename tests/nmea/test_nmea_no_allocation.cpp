@@ -14,6 +14,11 @@ namespace {
 std::atomic<std::size_t> g_allocations{0};
 }  // namespace
 
+// The replacements below pair malloc with free, as they must. With inlining (-O1 and up) GCC 12 sees the
+// replaced operator new and delete meet and warns that free() gets a pointer from "operator new"; it is
+// this file's own operator new, so the warning is a false positive here.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 void* operator new(std::size_t size) {
     g_allocations.fetch_add(1, std::memory_order_relaxed);
     if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
@@ -24,6 +29,7 @@ void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#pragma GCC diagnostic pop
 
 namespace {
 

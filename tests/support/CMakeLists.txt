@@ -9,9 +9,10 @@ target_compile_definitions(binnacle_test_support PUBLIC
   BINNACLE_EXE="$<TARGET_FILE:binnacle_cli>"
   BINNACLE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
   BINNACLE_WMM_DATA_DIR="${PROJECT_SOURCE_DIR}/data/wmm")
-# The test code itself is compiled at -O1 in the optimised builds: the library and the program under test
-# keep -O3 as shipped; the tests' own code is glue around them, and -O1 halves its compile time.
-target_compile_options(binnacle_test_support PUBLIC $<$<CONFIG:Release>:-O1>)
+# The test code itself is compiled without optimisation (-O0) in the optimised builds too: the library and
+# keeps -O3 as shipped; the tests' own code is glue around its calls, and -O0 with the
+# precompiled header compiles it in half the time of -O3 (docs/performance.md).
+target_compile_options(binnacle_test_support PUBLIC $<$<CONFIG:Release>:-O0>)
 # The headers nearly every test file includes, parsed once for all suites (tests/CMakeLists.txt reuses it).
 target_precompile_headers(binnacle_test_support PRIVATE
   <algorithm> <cmath> <filesystem> <optional> <random> <string> <vector>
