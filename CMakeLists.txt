@@ -5,6 +5,7 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+include(GNUInstallDirs)
 
 option(BINNACLE_WERROR "Treat compiler warnings as errors" OFF)
 option(BINNACLE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
@@ -40,7 +41,11 @@ configure_file(src/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/binnacle
 
 add_subdirectory(src)
 
-add_executable(binnacle_cli
+# The program: two executables from one set of command files (apps/binnacle/command_table.hpp).
+# binnacle (target binnacle_cli) carries every command but card and serve and links neither cairo nor
+# cpp-httplib, so it starts in a few milliseconds; binnacle-full (binnacle_cli_full) carries every command,
+# and binnacle execs it for card, serve and the top-level help.
+add_library(binnacle_cli_common OBJECT
   apps/binnacle/main.cpp
   apps/binnacle/cli_common.cpp
   apps/binnacle/report.cpp
@@ -62,23 +67,42 @@ add_executable(binnacle_cli
   apps/binnacle/cmd_table.cpp
   apps/binnacle/cmd_convert.cpp
   apps/binnacle/cmd_plot.cpp
+)
+add_library(binnacle_cli_heavy OBJECT
   apps/binnacle/cmd_card.cpp
   apps/binnacle/cmd_serve.cpp
   apps/binnacle/workbench_api.cpp
   apps/binnacle/subprocess.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/web_assets.cpp
 )
+target_link_libraries(binnacle_cli_heavy PRIVATE PkgConfig::HTTPLIB)
+add_executable(binnacle_cli apps/binnacle/command_table.cpp)
+add_executable(binnacle_cli_full apps/binnacle/command_table.cpp)
+target_compile_definitions(binnacle_cli_full PRIVATE BINNACLE_FULL_PROGRAM)
 set_target_properties(binnacle_cli PROPERTIES OUTPUT_NAME binnacle)
-# The program's own code is option parsing, checks and printing around the library's calls: -O1 in the
-# optimised builds (the library keeps -O3). CLI11 is header-only and every command file instantiates it,
-# which at -O3 costs two thirds of the program's compile time for no measurable gain at run time
-# (docs/performance.md). Every command file also includes CLI11 and nlohmann-json: parse them once.
-target_compile_options(binnacle_cli PRIVATE $<$<CONFIG:Release>:-O1>)
-target_precompile_headers(binnacle_cli PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <fmt/format.h>
+set_target_properties(binnacle_cli_full PROPERTIES OUTPUT_NAME binnacle-full)
+target_link_libraries(binnacle_cli PRIVATE binnacle_cli_common)
+target_link_libraries(binnacle_cli_full PRIVATE binnacle_cli_common binnacle_cli_heavy PkgConfig::HTTPLIB)
+# binnacle runs binnacle-full for two commands: building one builds both.
+add_dependencies(binnacle_cli binnacle_cli_full)
+foreach(t binnacle_cli_common binnacle_cli_heavy binnacle_cli binnacle_cli_full)
+  # The program's own code is option parsing, checks and printing around the library's calls: -O1 in
+  # the optimised builds (the library keeps -O3). CLI11 is header-only and every command file
+  # instantiates it, which at -O3 costs a third more of the program's compile time for no measurable gain
+  # at run time (docs/performance.md). Every command file includes CLI11 and nlohmann-json: parse them once.
+  target_compile_options(${t} PRIVATE $<$<CONFIG:Release>:-O1>)
+  target_link_libraries(${t} PRIVATE binnacle nlohmann_json::nlohmann_json CLI11::CLI11 binnacle_warnings Threads::Threads)
+  target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/apps/binnacle)
+  target_compile_definitions(${t} PRIVATE BINNACLE_LIBEXEC_DIR="${CMAKE_INSTALL_FULL_LIBEXECDIR}/binnacle")
+endforeach()
+target_precompile_headers(binnacle_cli_common PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <fmt/format.h>
   <functional> <optional> <string> <string_view> <vector>)
-target_link_libraries(binnacle_cli PRIVATE binnacle nlohmann_json::nlohmann_json CLI11::CLI11 binnacle_warnings Threads::Threads)
-target_include_directories(binnacle_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/apps/binnacle)
-target_link_libraries(binnacle_cli PRIVATE PkgConfig::HTTPLIB)
+foreach(t binnacle_cli_heavy binnacle_cli binnacle_cli_full)
+  target_precompile_headers(${t} REUSE_FROM binnacle_cli_common)
+endforeach()
+# Only the libraries a program uses are recorded as its dependencies (binnacle needs no cairo).
+target_link_options(binnacle_cli PRIVATE -Wl,--as-needed)
+target_link_options(binnacle_cli_full PRIVATE -Wl,--as-needed)
 
 # The workbench's pages (apps/binnacle/web/) are compiled into the binary, so `binnacle serve` needs no
 # install tree and fetches nothing: cmake/embed_web.cmake writes them as byte arrays.
@@ -102,9 +126,9 @@ endif()
 
 # Install: the program, the WMM data it reads, and the library as a CMake package (find_package(binnacle)
 # gives binnacle::core … binnacle::render and binnacle::binnacle; tests/install builds a consumer with it).
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS binnacle_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS binnacle_cli_full RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/binnacle)
 install(DIRECTORY data/wmm/ DESTINATION ${CMAKE_INSTALL_DATADIR}/binnacle/wmm
   FILES_MATCHING PATTERN "*.wmm" PATTERN "*.wmm.cof" PATTERN "README.md")
 get_property(binnacle_subsystem_targets GLOBAL PROPERTY BINNACLE_SUBSYSTEMS)

@@ -9,6 +9,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <semaphore>
@@ -71,8 +72,12 @@ int run_serve(const ServeOptions& o) {
         // Open (create, migrate, check) the record now, so that a bad file is refused before listening.
         Record check(db, Record::Mode::read_write);
     }
+    // The children run the quick binnacle when it started this one (BINNACLE_PROGRAM, command_table.hpp),
+    // else this very executable.
     std::error_code ec;
-    const std::string exe = std::filesystem::read_symlink("/proc/self/exe", ec).string();
+    const char* program = std::getenv("BINNACLE_PROGRAM");
+    const std::string exe = program && *program ? std::string(program)
+                                                : std::filesystem::read_symlink("/proc/self/exe", ec).string();
     if (ec) throw std::runtime_error("cannot find the binnacle executable (/proc/self/exe): " + ec.message());
 
     // SIGINT and SIGTERM are taken by one thread (sigwait) that stops the server; block them in every

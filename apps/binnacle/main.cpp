@@ -2,7 +2,6 @@
 // input, line, field and reason).
 #include <algorithm>
 #include <exception>
-#include <iterator>
 #include <string_view>
 #include <iostream>
 #include <functional>
@@ -11,6 +10,7 @@
 
 #include "binnacle/core/error.hpp"
 #include "binnacle/version.hpp"
+#include "command_table.hpp"
 #include "commands.hpp"
 
 int main(int argc, char** argv) {
@@ -28,29 +28,21 @@ int main(int argc, char** argv) {
              "  binnacle vessel add --name Example --imo 9074729      # the compass record: vessel, compass,\n"
              "  binnacle status --vessel 9074729                      #   swing record, actualize, status\n"
              "Run 'binnacle COMMAND --help' for each command. Exit status: 0 ok, 1 failure, 2 bad input.");
-    // Each command adds itself to the app; the one the user named runs. Add a command with one line here.
-    // Building a command's options costs start-up time (CLI11 makes every option, validator and help text),
-    // so only the command named by the first argument is built in full; the others are added as bare
-    // names, so that the parse sees the same set of commands. Without a command name (binnacle --help,
-    // --version, a typo) every command is built, as the top-level help lists them all.
-    struct Command {
-        const char* name;
-        Runner (*add)(CLI::App&);
-    };
-    static constexpr Command table[] = {
-        {"simulate", add_simulate}, {"analyze", add_analyze},   {"table", add_table},     {"convert", add_convert},
-        {"actualize", add_actualize}, {"accuracy", add_accuracy}, {"study", add_study},   {"vessel", add_vessel},
-        {"compass", add_compass_cmd}, {"swing", add_swing},     {"history", add_history}, {"export", add_export},
-        {"import", add_import},       {"status", add_status},   {"field", add_field},     {"sun", add_sun},
-        {"observe", add_observe},     {"latitude", add_latitude}, {"adjust", add_adjust}, {"correct", add_correct},
-        {"nmea", add_nmea},           {"plot", add_plot},       {"card", add_card},       {"serve", add_serve},
-    };
+    // Each command adds itself to the app; the one the user named runs (command_table.cpp). Building a
+    // command's options costs start-up time (CLI11 makes every option, validator and help text), so only
+    // the command named by the first argument is built in full; the others are added as bare names, so
+    // that the parse sees the same set of commands. `--version` builds none; anything else (--help, a
+    // typo, nothing) builds every command, as the top-level help lists them all. A command this
+    // executable does not carry, and the full listing, are left to binnacle-full (command_table.hpp).
+    const auto table = command_table();
     const std::string_view named = argc > 1 ? std::string_view(argv[1]) : std::string_view();
-    const bool build_all = std::none_of(std::begin(table), std::end(table),
-                                        [&](const Command& c) { return named == c.name; });
+    const auto found = std::find_if(table.begin(), table.end(), [&](const Command& c) { return named == c.name; });
+    const Command* chosen = found == table.end() ? nullptr : &*found;
+    const bool build_all = chosen == nullptr && named != "--version";
+    if (!is_full_program() && (build_all || (chosen && chosen->add == nullptr))) return exec_full_program(argv);
     std::vector<std::pair<CLI::App*, Runner>> commands;
     for (const Command& c : table) {
-        if (build_all || named == c.name) {
+        if (build_all || &c == chosen) {
             Runner run = c.add(app);
             commands.emplace_back(app.get_subcommands(std::function<bool(CLI::App*)>{}).back(), std::move(run));
         } else {
