@@ -25,12 +25,12 @@ function(binnacle_subsystem name)
   set_property(GLOBAL APPEND PROPERTY BINNACLE_SUBSYSTEMS binnacle_${name})
 endfunction()
 
-# The deviation model and everything a swing needs: angles and notation, errors, the coefficients, the
-# exact model (eq. (1)), the swing's least squares, the table, the conversions, the swing CSV, and the
+# The deviation model and everything a swing needs: angles and notation, errors, the calendar, the
+# coefficients, the exact model (eq. (1)), the swing's least squares, the table, the conversions, the swing CSV, and the
 # vocabulary types the other subsystems share (EarthField, CompassTable, CorrectorState, BarSide,
 # GeoPosition).
 binnacle_subsystem(core
-  SOURCES error.cpp angle.cpp coefficients.cpp least_squares.cpp model.cpp analysis.cpp table.cpp
+  SOURCES error.cpp angle.cpp calendar.cpp coefficients.cpp least_squares.cpp model.cpp analysis.cpp table.cpp
           conversion.cpp swing_csv.cpp
   LINK PUBLIC fmt::fmt PRIVATE Eigen3::Eigen)
 
@@ -63,9 +63,10 @@ binnacle_subsystem(record
   DEPENDS core
   LINK PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json)
 
-# NMEA 0183: the parser (no allocation, no exception) and the sentences and Signal K deltas written back.
+# NMEA 0183: the parser (no allocation, no exception), the sentence writer (framing and checksum), and the
+# sentences and Signal K deltas written back.
 binnacle_subsystem(nmea
-  SOURCES nmea.cpp heading_output.cpp
+  SOURCES nmea.cpp sentence_writer.cpp heading_output.cpp
   DEPENDS core
   LINK PRIVATE nlohmann_json::nlohmann_json)
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <chrono>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -20,6 +19,7 @@
 #include <fmt/format.h>
 
 #include "binnacle/core/angle.hpp"
+#include "binnacle/core/calendar.hpp"
 #include "binnacle/core/error.hpp"
 #include "binnacle/sea/geomagnetism.hpp"
 
@@ -72,12 +72,7 @@ CLI::Validator finite_non_negative() {
         "NONNEGATIVE", "finite_non_negative");
 }
 
-double today_decimal_year() {
-    const auto now = std::chrono::floor<std::chrono::days>(std::chrono::system_clock::now());
-    const std::chrono::year_month_day ymd{now};
-    return decimal_year_from_date(fmt::format("{:04d}-{:02d}-{:02d}", static_cast<int>(ymd.year()),
-                                              static_cast<unsigned>(ymd.month()), static_cast<unsigned>(ymd.day())));
-}
+double today_decimal_year() { return calendar::decimal_year(calendar::civil_from_days(calendar::today_utc())); }
 
 GeoPosition parse_position(const std::string& lat, const std::string& lon, const std::string& option) {
     GeoPosition p;

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "binnacle/core/angle.hpp"
+#include "binnacle/core/calendar.hpp"
 #include "binnacle/sea/geomagnetism.hpp"
 #include "binnacle/record/record.hpp"
 #include "binnacle/core/swing_csv.hpp"
@@ -273,7 +274,7 @@ Runner add_actualize(CLI::App& app) {
             const long adj = days_from_date(o->adjustment_date, "--adjustment-date");
             const long now = o->date.empty() ? today_days() : days_from_date(o->date, "--date");
             if (adj > now) throw InputError("the full adjustment cannot be after this observation", "--adjustment-date");
-            ctx.adjustment_age_years = static_cast<double>(now - adj) / 365.2425;
+            ctx.adjustment_age_years = static_cast<double>(now - adj) / calendar::mean_year_days;
         }
         auto warnings = actualize_warnings(s, obs, ctx);
         if (o->adjustment_date.empty())

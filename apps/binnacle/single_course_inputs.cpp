@@ -1,11 +1,11 @@
 #include "single_course_inputs.hpp"
 
-#include <chrono>
 #include <cctype>
 #include <cmath>
 
 #include <fmt/format.h>
 
+#include "binnacle/core/calendar.hpp"
 #include "binnacle/core/error.hpp"
 #include "binnacle/record/record.hpp"
 #include "commands.hpp"
@@ -154,8 +154,6 @@ long days_from_date(const std::string& text, const std::string& option) {
     }
 }
 
-long today_days() {
-    return std::chrono::floor<std::chrono::days>(std::chrono::system_clock::now()).time_since_epoch().count();
-}
+long today_days() { return static_cast<long>(calendar::today_utc().time_since_epoch().count()); }
 
 }  // namespace binnacle::cli

@@ -13,14 +13,10 @@ Equation1System equation1_system(std::span<const double> kk, std::span<const dou
     Equation1System s{Eigen::MatrixXd(n, 5), Eigen::VectorXd(n)};
     for (Eigen::Index i = 0; i < n; ++i) {
         const auto ui = static_cast<std::size_t>(i);
-        const double k = kk[ui], d = dev[ui], t = 2.0 * k + d;
+        const Equation1Row row = equation1_row(kk[ui], dev[ui]);
         const double w = slope.empty() ? 1.0 : 1.0 / slope[ui];
-        s.design(i, 0) = w * std::cos(d);
-        s.design(i, 1) = w * std::sin(k);
-        s.design(i, 2) = w * std::cos(k);
-        s.design(i, 3) = w * std::sin(t);
-        s.design(i, 4) = w * std::cos(t);
-        s.rhs(i) = w * std::sin(d);
+        for (Eigen::Index j = 0; j < 5; ++j) s.design(i, j) = w * row.a[static_cast<std::size_t>(j)];
+        s.rhs(i) = w * row.rhs;
     }
     return s;
 }

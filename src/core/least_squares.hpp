@@ -10,9 +10,9 @@
 
 namespace binnacle::detail {
 
-/// Design matrix of eq. (1) with δ observed: rows [cos δ, sin KK, cos KK, sin(2KK+δ), cos(2KK+δ)],
-/// right-hand side sin δ, each row divided by `slope[i]` when given (weights that turn the misfit of
-/// eq. (1) into radians of δ).
+/// Design matrix of eq. (1) with δ observed: the rows of equation1_row (model.hpp), [cos δ, sin KK, cos KK,
+/// sin(2KK+δ), cos(2KK+δ)], right-hand side sin δ, each row divided by `slope[i]` when given (weights that
+/// turn the misfit of eq. (1) into radians of δ).
 struct Equation1System {
     Eigen::MatrixXd design;
     Eigen::VectorXd rhs;

@@ -22,6 +22,11 @@ double equation1_residual(const Coefficients& c, double kk, double dev) noexcept
            c.E * std::cos(t);
 }
 
+Equation1Row equation1_row(double kk, double dev) noexcept {
+    const double t = 2.0 * kk + dev;
+    return {{std::cos(dev), std::sin(kk), std::cos(kk), std::sin(t), std::cos(t)}, std::sin(dev)};
+}
+
 double equation1_slope(const Coefficients& c, double kk, double dev) noexcept {
     const double t = 2.0 * kk + dev;
     return std::cos(dev) + c.A * std::sin(dev) - c.D * std::cos(t) + c.E * std::sin(t);

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "binnacle/core/angle.hpp"
+#include "binnacle/core/calendar.hpp"
 #include "binnacle/core/error.hpp"
 #include "binnacle/core/model.hpp"
 
@@ -166,8 +167,8 @@ std::optional<double> deviation_at(const Coefficients& c, double kk_rad) {
 double deviation_se(const Solved& s, bool full, double kk, double dev) {
     const double g = std::max(equation1_slope(s.c, kk, dev), 0.1);
     if (full) {
-        Eigen::Matrix<double, 5, 1> a(std::cos(dev), std::sin(kk), std::cos(kk), std::sin(2 * kk + dev),
-                                      std::cos(2 * kk + dev));
+        const Equation1Row row = equation1_row(kk, dev);
+        Eigen::Matrix<double, 5, 1> a(row.a[0], row.a[1], row.a[2], row.a[3], row.a[4]);
         a /= g;
         return std::sqrt(std::max(0.0, a.dot(s.cov * a)));
     }
@@ -245,16 +246,11 @@ bool usable_mode(const std::optional<nmea::Mode>& m) {
 
 bool talker_ok(const std::string& wanted, const nmea::Talker& t) { return wanted.empty() || t.view() == wanted; }
 
-double decimal_year(const nmea::Date& d) {
-    static constexpr std::array<int, 12> month_days = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
-    const int y = d.year;
-    const bool leap = (y % 4 == 0 && y % 100 != 0) || y % 400 == 0;
-    int doy = d.day;
-    for (int m = 1; m < d.month && m <= 12; ++m) doy += month_days[static_cast<std::size_t>(m - 1)] + (m == 2 && leap ? 1 : 0);
-    return y + (doy - 1) / (leap ? 366.0 : 365.0);
-}
+calendar::CivilDate civil(const nmea::Date& d) { return {d.year, d.month, d.day}; }
 
-std::string iso_date(const nmea::Date& d) { return fmt::format("{:04d}-{:02d}-{:02d}", d.year, d.month, d.day); }
+double decimal_year(const nmea::Date& d) { return calendar::decimal_year(civil(d)); }
+
+std::string iso_date(const nmea::Date& d) { return calendar::format_iso_date(civil(d)); }
 
 constexpr std::array<char, 5> coefficient_names = {'A', 'B', 'C', 'D', 'E'};
 
@@ -734,26 +730,25 @@ void DeviationMonitor::add_observation(const MonitorObservation& observation) {
 void DeviationMonitor::update_estimates(const MonitorObservation& o) {
     const double kk = deg_to_rad(o.compass_course_deg);
     const double d = deg_to_rad(o.deviation_deg);
-    const double t2 = 2 * kk + d;
     // Full: eq. (1) linear in A…E, each row divided by ∂(1)/∂δ at the current estimate.
     {
         const double g = std::max(equation1_slope(full_estimate_, kk, d), 0.1);
-        full_.add({std::cos(d) / g, std::sin(kk) / g, std::cos(kk) / g, std::sin(t2) / g, std::cos(t2) / g}, std::sin(d) / g);
+        const Equation1Row row = equation1_row(kk, d);
+        full_.add({row.a[0] / g, row.a[1] / g, row.a[2] / g, row.a[3] / g, row.a[4] / g}, row.rhs / g);
         full_estimate_ = solve_full(full_, table_, options_.prior_observations, deg_to_rad(options_.sigma0_deg)).c;
     }
     // B and C with the table's A, D, E: B sin KK + C cos KK = Δ₁ (eq. (3)).
     {
         const Coefficients& t = table_.coefficients;
         const double g = std::max(equation1_slope(bc_estimate_, kk, d), 0.1);
-        const double delta1 = std::sin(d) - t.A * std::cos(d) - t.D * std::sin(t2) - t.E * std::cos(t2);
+        const double delta1 = equation3_delta1(t, kk, d);
         bc_.add({std::sin(kk) / g, std::cos(kk) / g}, delta1 / g);
         if (o.hk_ratio) {
             // The seed's eq. (6): B cos KK − C sin KK = Δ₂ = H_k/(λH) − cos δ − A sin δ − D cos(2KK+δ)
             // + E sin(2KK+δ), exact; its noise is about hk_ratio_sd (relative), so the row is weighted
             // σ₀/hk_ratio_sd to stand beside the eq. (3) rows (noise ≈ σ₀ in radians of δ).
             const double f = deg_to_rad(options_.sigma0_deg) / options_.hk_ratio_sd;
-            const double delta2 =
-                *o.hk_ratio / table_.lambda - std::cos(d) - t.A * std::sin(d) - t.D * std::cos(t2) + t.E * std::sin(t2);
+            const double delta2 = equation6_delta2(t, table_.lambda, kk, d, *o.hk_ratio);
             bc_.add({f * std::cos(kk), -f * std::sin(kk)}, f * delta2);
         }
         bc_estimate_ = solve_bc(bc_, table_, options_.prior_observations, deg_to_rad(options_.sigma0_deg)).c;

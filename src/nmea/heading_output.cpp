@@ -8,8 +8,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "binnacle/core/calendar.hpp"
 #include "binnacle/core/error.hpp"
-#include "binnacle/nmea/nmea.hpp"
+#include "binnacle/nmea/sentence_writer.hpp"
 
 namespace binnacle::nmea {
 namespace {
@@ -40,15 +41,6 @@ double wrap_2pi(double rad) {
 }
 
 }  // namespace
-
-std::string with_checksum(std::string_view body) {
-    std::string s;
-    s.reserve(body.size() + 6);
-    s.push_back('$');
-    s.append(body);
-    s.append(fmt::format("*{:02X}\r\n", static_cast<unsigned>(checksum(body))));
-    return s;
-}
 
 std::string format_hdg(std::string_view talker, double compass_heading_deg, std::optional<double> deviation_deg,
                        std::optional<double> variation_deg) {
@@ -101,27 +93,7 @@ std::string signalk_delta(const SignalKHeading& v, std::string_view timestamp_is
 
 std::string iso8601_utc(double unix_seconds) {
     if (!std::isfinite(unix_seconds)) throw InputError("the time must be finite", "", 0, "time");
-    const double whole_ms = std::round(unix_seconds * 1000.0);
-    long long ms = static_cast<long long>(whole_ms);
-    long long days = ms >= 0 ? ms / 86400000 : -((-ms + 86399999) / 86400000);
-    long long rem = ms - days * 86400000;
-    // civil_from_days: H. Hinnant, "chrono-Compatible Low-Level Date Algorithms".
-    const long long z = days + 719468;
-    const long long era = (z >= 0 ? z : z - 146096) / 146097;
-    const unsigned doe = static_cast<unsigned>(z - era * 146097);
-    const unsigned yoe = (doe - doe / 1460 + doe / 36524 - doe / 146096) / 365;
-    const long long y = static_cast<long long>(yoe) + era * 400;
-    const unsigned doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
-    const unsigned mp = (5 * doy + 2) / 153;
-    const unsigned d = doy - (153 * mp + 2) / 5 + 1;
-    const unsigned m = mp < 10 ? mp + 3 : mp - 9;
-    const long long year = y + (m <= 2 ? 1 : 0);
-    const int hour = static_cast<int>(rem / 3600000);
-    rem %= 3600000;
-    const int minute = static_cast<int>(rem / 60000);
-    rem %= 60000;
-    return fmt::format("{:04d}-{:02d}-{:02d}T{:02d}:{:02d}:{:02d}.{:03d}Z", year, m, d, hour, minute,
-                       static_cast<int>(rem / 1000), static_cast<int>(rem % 1000));
+    return calendar::format_iso_timestamp_ms(static_cast<long long>(std::round(unix_seconds * 1000.0)));
 }
 
 }  // namespace binnacle::nmea

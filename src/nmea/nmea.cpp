@@ -1,9 +1,9 @@
 // The NMEA 0183 parser (binnacle/nmea/nmea.hpp): framing, checksum, address, then one parser per sentence.
 //
 // Everything works on the caller's bytes through pointers bounded by the view: no copy of the line, no
-// allocation, no locale. The frame (checksum, printable bytes, commas, the '*') is checked eight bytes at
-// a time (scan_body, its bit arithmetic documented there). Numbers are read by hand (digits, one optional '.', an optional sign where the
-// field may be negative; nothing else, so "1e5", "nan", "inf", "0x10", "1.2.3" and " 1" are refused) into
+// allocation, no locale. The frame (printable bytes, commas, the '*') is checked eight bytes at a time
+// (scan_body, its bit arithmetic documented there), the checksum with nmea.hpp's checksum (the writers' too).
+// Numbers are read by hand (digits, one optional '.', an optional sign where the field may be negative; nothing else, so "1e5", "nan", "inf", "0x10", "1.2.3" and " 1" are refused) into
 // an integer mantissa and a count of decimals, and converted with one correctly rounded division by an
 // exact power of ten when both fit (Clinger's fast path: mantissa ≤ 2^53, ≤ 22 decimals); longer numbers
 // go to std::from_chars, which is also exact. Latitude and longitude are split into degrees and minutes
@@ -15,6 +15,8 @@
 #include <cstring>
 #include <cmath>
 #include <system_error>
+
+#include "binnacle/core/calendar.hpp"
 
 namespace binnacle::nmea {
 namespace {
@@ -64,8 +66,7 @@ constexpr int hex_value(unsigned char c) noexcept {
 //                                                   0x80 exactly in the bytes outside 0x20–0x7E: bit 7
 //                                                   set, or (b & 0x7F) + 0x60 < 0x80 (b < 0x20), or
 //                                                   (b & 0x7F) + 0x01 ≥ 0x80 (b = 0x7F)
-// The checksum is the XOR of the bytes: XOR the words, then fold the 8 bytes of the result into one. A
-// count of 0x80 marks is ((m >> 7) · 0x0101…01) >> 56. The first '*' is the lowest match; the bytes of
+// A count of 0x80 marks is ((m >> 7) · 0x0101…01) >> 56. The first '*' is the lowest match; the bytes of
 // that word before it are kept with a mask. The last partial word is the 8 bytes ending at the end of
 // the line, shifted down past the bytes already seen (so nothing outside the line is read); lines under
 // 8 bytes, and big-endian machines, take the byte loop.
@@ -96,13 +97,12 @@ constexpr std::uint64_t low_bytes(unsigned k) noexcept { return k >= 8 ? ~0ULL :
 struct BodyScan {
     std::size_t star;    // index of the first '*', or n
     std::size_t commas;  // commas in s[1, star)
-    unsigned sum;        // XOR of s[1, star)
     bool non_printable;  // a byte of s[1, star) outside 0x20–0x7E
 };
 
 /// Scans s[1, n) up to the first '*'.
 BodyScan scan_body(const char* s, std::size_t n) noexcept {
-    std::uint64_t x = 0, bad = 0;
+    std::uint64_t bad = 0;
     std::size_t commas = 0, i = 1;
     // Takes the bytes of `w` selected by `keep` (whole bytes, low first); returns true at a '*'.
     const auto take = [&](std::uint64_t w, std::uint64_t keep) noexcept {
@@ -113,7 +113,6 @@ BodyScan scan_body(const char* s, std::size_t n) noexcept {
             keep &= low_bytes(static_cast<unsigned>(used));
         }
         w &= keep;
-        x ^= w;
         commas += count_marks(matching_bytes(w, ',') & keep & kHigh);
         bad |= non_printable_bytes(w) & keep;
         i += used;
@@ -125,7 +124,6 @@ BodyScan scan_body(const char* s, std::size_t n) noexcept {
         for (; i + 8 <= n; i += 8) {
             const std::uint64_t w = load8(s + i);
             if (matching_bytes(w, '*') != 0) break;
-            x ^= w;
             commas += count_marks(matching_bytes(w, ','));
             bad |= non_printable_bytes(w);
         }
@@ -136,19 +134,14 @@ BodyScan scan_body(const char* s, std::size_t n) noexcept {
             star_found = take(load8(s + n - 8) >> (8 * (8 - rest)), low_bytes(rest));
         }
     }
-    unsigned sum = 0;
     bool byte_bad = false;
     for (; !star_found && i < n; ++i) {
         const auto c = static_cast<unsigned char>(s[i]);
         if (c == '*') break;
-        sum ^= c;
         byte_bad |= c - 0x20U > 0x5EU;
         commas += c == ',';
     }
-    x ^= x >> 32;
-    x ^= x >> 16;
-    x ^= x >> 8;
-    return {i, commas, sum ^ static_cast<unsigned>(x & 0xFF), byte_bad || bad != 0};
+    return {i, commas, byte_bad || bad != 0};
 }
 
 // ---------------------------------------------------------------------------------------------------
@@ -370,15 +363,8 @@ bool read_time(std::string_view f, std::optional<UtcTime>& out) noexcept {
     return true;
 }
 
-constexpr bool is_leap(int y) noexcept { return (y % 4 == 0 && y % 100 != 0) || y % 400 == 0; }
-
-constexpr unsigned days_in_month(int year, unsigned month) noexcept {
-    constexpr unsigned days[] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
-    return month == 2 && is_leap(year) ? 29 : days[month - 1];
-}
-
 bool make_date(int year, unsigned month, unsigned day, std::optional<Date>& out) noexcept {
-    if (month < 1 || month > 12 || day < 1 || day > days_in_month(year, month)) return false;
+    if (calendar::date_problem(year, month, day) != calendar::DateProblem::none) return false;
     out = Date{static_cast<std::int16_t>(year), static_cast<std::uint8_t>(month), static_cast<std::uint8_t>(day)};
     return true;
 }
@@ -624,10 +610,9 @@ ParseResult parse_sentence(std::string_view line, const ParserOptions& options) 
         return result;
     }
 
-    // One pass over the body: its checksum, whether every byte is printable, and the commas.
+    // One pass over the body: where it ends, whether every byte is printable, and the commas.
     const BodyScan body = scan_body(s, n);
     const std::size_t star = body.star, commas = body.commas;
-    const unsigned sum = body.sum;
     // After the '*': printable too. Two hex digits (the usual case) are; anything else is looked at.
     const int hi = n - star == 3 ? hex_value(static_cast<unsigned char>(s[star + 1])) : -1;
     const int lo = n - star == 3 ? hex_value(static_cast<unsigned char>(s[star + 2])) : -1;
@@ -644,7 +629,7 @@ ParseResult parse_sentence(std::string_view line, const ParserOptions& options) 
             return result;
         }
     } else {
-        if (hi < 0 || lo < 0 || static_cast<unsigned>(hi * 16 + lo) != sum) {
+        if (hi < 0 || lo < 0 || static_cast<unsigned>(hi * 16 + lo) != checksum({s + 1, star - 1})) {
             refuse(Reason::bad_checksum);
             return result;
         }

@@ -19,6 +19,7 @@
 #include <fmt/format.h>
 #include <zlib.h>
 
+#include "binnacle/core/calendar.hpp"
 #include "binnacle/core/error.hpp"
 #include "binnacle/nmea/nmea.hpp"
 
@@ -327,15 +328,7 @@ std::size_t iso8601(std::string_view s, double& t) noexcept {
 }  // namespace
 
 double unix_seconds(int year, int month, int day, int hour, int minute, double second) noexcept {
-    // days_from_civil: H. Hinnant, "chrono-Compatible Low-Level Date Algorithms".
-    const int y = year - (month <= 2 ? 1 : 0);
-    const int era = (y >= 0 ? y : y - 399) / 400;
-    const unsigned yoe = static_cast<unsigned>(y - era * 400);
-    const unsigned mp = static_cast<unsigned>(month > 2 ? month - 3 : month + 9);
-    const unsigned doy = (153 * mp + 2) / 5 + static_cast<unsigned>(day) - 1;
-    const unsigned doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
-    const long days = static_cast<long>(era) * 146097 + static_cast<long>(doe) - 719468;
-    return static_cast<double>(days) * 86400.0 + hour * 3600.0 + minute * 60.0 + second;
+    return calendar::unix_seconds(year, static_cast<unsigned>(month), day, hour, minute, second);
 }
 
 std::string to_string(TimestampFormat format) {

@@ -17,6 +17,7 @@
 
 #include <fmt/format.h>
 
+#include "binnacle/core/calendar.hpp"
 #include "binnacle/core/error.hpp"
 #include "binnacle/version.hpp"
 #include "record_schema.hpp"
@@ -77,29 +78,24 @@ long days_from_iso_date(const std::string& text, const std::string& field) {
     int y = 0;
     unsigned m = 0, d = 0;
     char tail = 0;
+    // The record's reading since its first version, kept as it is: sscanf's %2u also takes " 1" or "+1" for
+    // a month or a day, which calendar::parse_iso_date (four and two digits only) would refuse.
     if (text.size() != 10 || text[4] != '-' || text[7] != '-' ||
         std::sscanf(text.c_str(), "%4d-%2u-%2u%c", &y, &m, &d, &tail) != 3)
         throw InputError(fmt::format("\"{}\" is not a date (expected YYYY-MM-DD)", text.substr(0, 40)), {}, 0, field);
-    const std::chrono::year_month_day ymd{std::chrono::year{y}, std::chrono::month{m}, std::chrono::day{d}};
-    if (!ymd.ok() || y < 1900 || y > 2200)
+    if (calendar::date_problem(y, m, d) != calendar::DateProblem::none || y < 1900 || y > 2200)
         throw InputError(fmt::format("\"{}\" is not a valid calendar date", text), {}, 0, field);
-    return std::chrono::sys_days{ymd}.time_since_epoch().count();
+    return static_cast<long>(calendar::days_from_civil(y, m, d).time_since_epoch().count());
 }
 
-std::string iso_date_from_days(long days) {
-    const std::chrono::year_month_day ymd{std::chrono::sys_days{std::chrono::days{days}}};
-    return fmt::format("{:04d}-{:02d}-{:02d}", static_cast<int>(ymd.year()), static_cast<unsigned>(ymd.month()),
-                       static_cast<unsigned>(ymd.day()));
-}
+std::string iso_date_from_days(long days) { return calendar::format_iso_date(calendar::civil_from_days(days)); }
 
 namespace {
 
 std::string now_utc() {
-    const auto now = std::chrono::floor<std::chrono::seconds>(std::chrono::system_clock::now());
-    const auto day = std::chrono::floor<std::chrono::days>(now);
-    const std::chrono::hh_mm_ss hms{now - day};
-    return fmt::format("{}T{:02d}:{:02d}:{:02d}Z", iso_date_from_days(day.time_since_epoch().count()), hms.hours().count(),
-                       hms.minutes().count(), hms.seconds().count());
+    const auto now = std::chrono::floor<std::chrono::milliseconds>(std::chrono::system_clock::now());
+    const calendar::UtcFields f = calendar::utc_fields(now.time_since_epoch().count());
+    return fmt::format("{}T{:02d}:{:02d}:{:02d}Z", calendar::format_iso_date(f.date), f.hour, f.minute, f.second);
 }
 
 mode_t current_umask() {
@@ -826,7 +822,7 @@ std::vector<Actualization> Record::actualizations(std::int64_t compass_id) const
 
 std::vector<CompassStatus> record_status(const Record& r, std::int64_t vessel_id, const StatusOptions& o) {
     std::vector<CompassStatus> out;
-    constexpr double year = 365.2425;
+    constexpr double year = calendar::mean_year_days;
     for (const Compass& c : r.compasses(vessel_id)) {
         CompassStatus st;
         st.compass = c;

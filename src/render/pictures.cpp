@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -12,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "binnacle/core/angle.hpp"
+#include "binnacle/core/calendar.hpp"
 #include "binnacle/core/error.hpp"
 #include "binnacle/core/model.hpp"
 #include "binnacle/render/svg_plot.hpp"
@@ -485,14 +485,13 @@ namespace {
 
 /// Days since 1970-01-01 of the first day of month index mi = 12·year + (month − 1).
 long days_of_month_index(long mi) {
-    const std::chrono::year_month_day ymd{std::chrono::year{static_cast<int>(mi / 12)},
-                                          std::chrono::month{static_cast<unsigned>(mi % 12 + 1)}, std::chrono::day{1}};
-    return std::chrono::sys_days{ymd}.time_since_epoch().count();
+    return static_cast<long>(
+        calendar::days_from_civil(mi / 12, static_cast<unsigned>(mi % 12 + 1), 1).time_since_epoch().count());
 }
 
 long month_index_of(long days) {
-    const std::chrono::year_month_day ymd{std::chrono::sys_days{std::chrono::days{days}}};
-    return 12L * static_cast<int>(ymd.year()) + static_cast<long>(static_cast<unsigned>(ymd.month())) - 1;
+    const calendar::CivilDate date = calendar::civil_from_days(days);
+    return static_cast<long>(12 * date.year + date.month - 1);
 }
 
 std::vector<AxisTick> date_ticks(double d0, double d1) {

@@ -5,11 +5,13 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 #include <fmt/format.h>
 #include <GeographicLib/MagneticModel.hpp>
 
+#include "binnacle/core/calendar.hpp"
 #include "binnacle/core/error.hpp"
 
 namespace binnacle {
@@ -20,8 +22,6 @@ struct GeomagneticModel::Impl {
 };
 
 namespace {
-
-bool is_leap(int y) { return (y % 4 == 0 && y % 100 != 0) || y % 400 == 0; }
 
 std::string trim(std::string s) {
     const char* ws = " \t\r\n";
@@ -203,18 +203,14 @@ double decimal_year_from_date(const std::string& text) {
     auto bad = [&](const char* why) {
         return InputError(fmt::format("\"{}\" is not a date ({}; expected YYYY-MM-DD, e.g. 2026-03-15)", text, why));
     };
-    const std::string s = trim(text);
-    if (s.size() != 10 || s[4] != '-' || s[7] != '-') throw bad("not YYYY-MM-DD");
-    for (std::size_t i : {0u, 1u, 2u, 3u, 5u, 6u, 8u, 9u})
-        if (s[i] < '0' || s[i] > '9') throw bad("not YYYY-MM-DD");
-    const int y = std::stoi(s.substr(0, 4)), m = std::stoi(s.substr(5, 2)), d = std::stoi(s.substr(8, 2));
-    static constexpr int month_days[12] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
-    if (m < 1 || m > 12) throw bad("no such month");
-    const int dim = month_days[m - 1] + (m == 2 && is_leap(y) ? 1 : 0);
-    if (d < 1 || d > dim) throw bad("no such day");
-    int doy = d;
-    for (int k = 1; k < m; ++k) doy += month_days[k - 1] + (k == 2 && is_leap(y) ? 1 : 0);
-    return y + (doy - 1) / (is_leap(y) ? 366.0 : 365.0);
+    const std::optional<calendar::CivilDate> date = calendar::parse_iso_date(trim(text));
+    if (!date) throw bad("not YYYY-MM-DD");
+    switch (calendar::date_problem(date->year, date->month, date->day)) {
+        case calendar::DateProblem::month: throw bad("no such month");
+        case calendar::DateProblem::day: throw bad("no such day");
+        case calendar::DateProblem::none: break;
+    }
+    return calendar::decimal_year(*date);
 }
 
 double parse_decimal_year(const std::string& text) {

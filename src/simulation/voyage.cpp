@@ -11,8 +11,9 @@
 //     W = √(1 − e² sin² φ) turn metres north and east into degrees;
 //   - the Gauss–Markov noise x' = φx + σ√(1 − φ²)w, φ = exp(−Δt/τ) (first-order, stationary σ);
 //   - the normal deviates: Marsaglia's polar method on 53-bit uniforms from std::mt19937_64;
-//   - the calendar: Howard Hinnant's days_from_civil / civil_from_days (proleptic Gregorian);
-//   - NMEA 0183 sentence layouts: NMEA 0183 v4.11 / IEC 61162-1 (see the doc comments in src/nmea/nmea.cpp).
+//   - the calendar: core/calendar.hpp (std::chrono's proleptic Gregorian calendar);
+//   - NMEA 0183 sentence layouts: NMEA 0183 v4.11 / IEC 61162-1 (see the doc comments in src/nmea/nmea.cpp);
+//     the framing and checksum: nmea/sentence_writer.hpp.
 #include "binnacle/simulation/voyage.hpp"
 
 #include <algorithm>
@@ -30,7 +31,9 @@
 #include <GeographicLib/Rhumb.hpp>
 
 #include "binnacle/core/angle.hpp"
+#include "binnacle/core/calendar.hpp"
 #include "binnacle/core/error.hpp"
+#include "binnacle/nmea/sentence_writer.hpp"
 
 namespace binnacle::voyage {
 
@@ -45,61 +48,11 @@ constexpr double turn_node_dt_s = 0.1;
 constexpr double max_waypoint_turn_deg = 150.0;
 
 // ---------------------------------------------------------------------------------------------------
-// Calendar (Howard Hinnant, "chrono-Compatible Low-Level Date Algorithms").
+// Calendar: core/calendar.hpp.
 
-std::int64_t days_from_civil(std::int64_t y, unsigned m, unsigned d) noexcept {
-    y -= m <= 2;
-    const std::int64_t era = (y >= 0 ? y : y - 399) / 400;
-    const auto yoe = static_cast<unsigned>(y - era * 400);
-    const unsigned doy = (153 * (m > 2 ? m - 3 : m + 9) + 2) / 5 + d - 1;
-    const unsigned doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
-    return era * 146097 + static_cast<std::int64_t>(doe) - 719468;
-}
-
-struct Civil {
-    std::int64_t year;
-    unsigned month, day;
-};
-
-Civil civil_from_days(std::int64_t z) noexcept {
-    z += 719468;
-    const std::int64_t era = (z >= 0 ? z : z - 146096) / 146097;
-    const auto doe = static_cast<unsigned>(z - era * 146097);
-    const unsigned yoe = (doe - doe / 1460 + doe / 36524 - doe / 146096) / 365;
-    const std::int64_t y = static_cast<std::int64_t>(yoe) + era * 400;
-    const unsigned doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
-    const unsigned mp = (5 * doy + 2) / 153;
-    const unsigned d = doy - (153 * mp + 2) / 5 + 1;
-    const unsigned m = mp < 10 ? mp + 3 : mp - 9;
-    return {y + (m <= 2), m, d};
-}
-
-bool is_leap(std::int64_t y) noexcept {
-    return (y % 4 == 0 && y % 100 != 0) || y % 400 == 0;
-}
-
-std::int64_t floor_div(std::int64_t a, std::int64_t b) noexcept {
-    std::int64_t q = a / b;
-    if ((a % b != 0) && ((a < 0) != (b < 0))) --q;
-    return q;
-}
-
+using calendar::floor_div;
 /// The UTC calendar fields of an instant.
-struct Stamp {
-    Civil date;
-    unsigned hour, minute, second, millisecond;
-};
-
-Stamp stamp_of(std::int64_t unix_ms) noexcept {
-    const std::int64_t days = floor_div(unix_ms, 86'400'000);
-    const auto ms_of_day = static_cast<std::uint64_t>(unix_ms - days * 86'400'000);
-    Stamp s{civil_from_days(days), 0, 0, 0, 0};
-    s.hour = static_cast<unsigned>(ms_of_day / 3'600'000);
-    s.minute = static_cast<unsigned>(ms_of_day / 60'000 % 60);
-    s.second = static_cast<unsigned>(ms_of_day / 1000 % 60);
-    s.millisecond = static_cast<unsigned>(ms_of_day % 1000);
-    return s;
-}
+using Stamp = calendar::UtcFields;
 
 // ---------------------------------------------------------------------------------------------------
 // Random numbers: reproducible with any standard library (std::normal_distribution is not).
@@ -352,8 +305,6 @@ int decimals_of(double resolution, const std::string& field) {
 // ---------------------------------------------------------------------------------------------------
 // Sentence formatting
 
-constexpr char hex_digits[] = "0123456789ABCDEF";
-
 // The hot path formats numbers by hand (a day at 10 Hz is over a million lines): exact for the values
 // here, which are already rounded to the printed decimals.
 
@@ -458,11 +409,9 @@ struct LineWriter {
         body_start = buf.size();
     }
     std::string_view finish() {
-        std::uint8_t sum = 0;
-        for (std::size_t i = body_start; i < buf.size(); ++i)
-            sum = static_cast<std::uint8_t>(sum ^ static_cast<std::uint8_t>(buf[i]));
-        const char tail[5] = {'*', hex_digits[sum >> 4], hex_digits[sum & 15], '\r', '\n'};
-        buf.append(tail, tail + 5);
+        const std::array<char, 5> end =
+            nmea::sentence_end(nmea::checksum({buf.data() + body_start, buf.size() - body_start}));
+        buf.append(end.data(), end.data() + end.size());
         return {buf.data(), buf.size()};
     }
 };
@@ -1076,7 +1025,7 @@ RunStats Voyage::run(const LineSink& sink, const TruthSink& truth_sink) const {
         const Impl::Field fld{fa.declination + frac * (fb.declination - fa.declination),
                               fa.H + frac * (fb.H - fa.H), fa.Z + frac * (fb.Z - fa.Z)};
         const std::int64_t unix_ms = sp.start_unix_ms + t_ms;
-        const Stamp st = stamp_of(unix_ms);
+        const Stamp st = calendar::utc_fields(unix_ms);
         w.set_prefix(unix_ms, st, sp.timestamps);
 
         // The exact compass at this instant (shared by HDG and XDR).
@@ -1236,28 +1185,23 @@ RunStats Voyage::run(const LineSink& sink, const TruthSink& truth_sink) const {
 
 std::int64_t unix_ms_from_utc(int year, int month, int day, int hour, int minute, double second) {
     if (month < 1 || month > 12) throw InputError(fmt::format("month {} does not exist", month));
-    static constexpr std::array<int, 12> days_in{31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
-    const int dim = days_in[static_cast<std::size_t>(month - 1)] + (month == 2 && is_leap(year) ? 1 : 0);
-    if (day < 1 || day > dim) throw InputError(fmt::format("{:04d}-{:02d} has no day {}", year, month, day));
+    if (day < 1 || calendar::date_problem(year, static_cast<unsigned>(month), static_cast<unsigned>(day)) !=
+                       calendar::DateProblem::none)
+        throw InputError(fmt::format("{:04d}-{:02d} has no day {}", year, month, day));
     if (hour < 0 || hour > 23 || minute < 0 || minute > 59)
         throw InputError("the time of day is out of range");
     if (!std::isfinite(second) || second < 0 || second >= 60.0)
         throw InputError("the seconds must be in [0, 60) (the simulator's clock has no leap seconds)");
-    const std::int64_t days = days_from_civil(year, static_cast<unsigned>(month), static_cast<unsigned>(day));
-    return days * 86'400'000 + static_cast<std::int64_t>(hour) * 3'600'000 +
-           static_cast<std::int64_t>(minute) * 60'000 +
-           static_cast<std::int64_t>(std::llround(second * 1000.0));
+    return calendar::unix_ms(calendar::days_from_civil(year, static_cast<unsigned>(month), day), hour, minute,
+                             static_cast<std::int64_t>(std::llround(second * 1000.0)));
 }
 
 std::string format_timestamp(std::int64_t unix_ms, Timestamps format) {
     switch (format) {
         case Timestamps::none:
             return {};
-        case Timestamps::iso: {
-            const Stamp s = stamp_of(unix_ms);
-            return fmt::format("{:04d}-{:02d}-{:02d}T{:02d}:{:02d}:{:02d}.{:03d}Z", s.date.year, s.date.month,
-                               s.date.day, s.hour, s.minute, s.second, s.millisecond);
-        }
+        case Timestamps::iso:
+            return calendar::format_iso_timestamp_ms(unix_ms);
         case Timestamps::unix_seconds: {
             const std::int64_t sec = floor_div(unix_ms, 1000);
             return fmt::format("{}.{:03d}", sec, unix_ms - sec * 1000);
@@ -1266,26 +1210,9 @@ std::string format_timestamp(std::int64_t unix_ms, Timestamps format) {
     return {};
 }
 
-double decimal_year(std::int64_t unix_ms) {
-    const Stamp s = stamp_of(unix_ms);
-    const std::int64_t jan1 = days_from_civil(s.date.year, 1, 1) * 86'400'000;
-    const double year_ms = (is_leap(s.date.year) ? 366.0 : 365.0) * 86'400'000.0;
-    return static_cast<double>(s.date.year) + static_cast<double>(unix_ms - jan1) / year_ms;
-}
+double decimal_year(std::int64_t unix_ms) { return calendar::decimal_year(unix_ms); }
 
-std::string nmea_sentence(std::string_view body) {
-    std::uint8_t sum = 0;
-    for (char c : body) sum = static_cast<std::uint8_t>(sum ^ static_cast<std::uint8_t>(c));
-    std::string out;
-    out.reserve(body.size() + 6);
-    out.push_back('$');
-    out.append(body);
-    out.push_back('*');
-    out.push_back(hex_digits[sum >> 4]);
-    out.push_back(hex_digits[sum & 15]);
-    out.append("\r\n");
-    return out;
-}
+std::string nmea_sentence(std::string_view body) { return nmea::with_checksum(body); }
 
 std::string truth_csv_header() {
     return "t_s,time_utc,lat_deg,lon_deg,cog_deg,sog_kn,true_heading_deg,rate_of_turn_deg_per_min,heel_deg,"

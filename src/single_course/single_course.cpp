@@ -35,13 +35,36 @@ HeadingCheck on_heading(const Coefficients& c, double lambda, double theta_deg) 
 }
 }  // namespace
 
+namespace {
+/// The sines and cosines of one observation that eqs. (3) and (6) take: of δ and of 2KK + δ.
+struct DeltaTerms {
+    double sd, cd, st, ct;
+};
+DeltaTerms delta_terms(double K, double d) noexcept {
+    const double tt = 2.0 * K + d;
+    return {std::sin(d), std::cos(d), std::sin(tt), std::cos(tt)};
+}
+// Eq. (3).
+double delta1_of(const Coefficients& c, const DeltaTerms& x) noexcept { return x.sd - c.A * x.cd - c.D * x.st - c.E * x.ct; }
+// Eq. (6).
+double delta2_of(const Coefficients& c, double lambda, double hk_ratio, const DeltaTerms& x) noexcept {
+    return hk_ratio / lambda - x.cd - c.A * x.sd - c.D * x.ct + c.E * x.st;
+}
+}  // namespace
+
+double equation3_delta1(const Coefficients& c, double K, double d) noexcept { return delta1_of(c, delta_terms(K, d)); }
+
+double equation6_delta2(const Coefficients& c, double lambda, double K, double d, double hk_ratio) noexcept {
+    return delta2_of(c, lambda, hk_ratio, delta_terms(K, d));
+}
+
 RestoredBC restore_b_c(const Coefficients& c, double lambda, double K, double d, double hk_ratio) noexcept {
-    const double sK = std::sin(K), cK = std::cos(K), tt = 2.0 * K + d;
-    const double sd = std::sin(d), cd = std::cos(d), st = std::sin(tt), ct = std::cos(tt);
+    const double sK = std::sin(K), cK = std::cos(K);
+    const DeltaTerms x = delta_terms(K, d);
     RestoredBC r;
     // Eqs. (3) and (6).
-    r.delta1 = sd - c.A * cd - c.D * st - c.E * ct;
-    r.delta2 = hk_ratio / lambda - cd - c.A * sd - c.D * ct + c.E * st;
+    r.delta1 = delta1_of(c, x);
+    r.delta2 = delta2_of(c, lambda, hk_ratio, x);
     // Eq. (8): the inverse of the rotation in (7).
     r.B = r.delta1 * sK + r.delta2 * cK;
     r.C = r.delta1 * cK - r.delta2 * sK;

@@ -14,6 +14,8 @@
 // All angles in radians here; the CLI and the value types of angle.hpp carry degrees.
 #pragma once
 
+#include <array>
+
 #include "binnacle/core/coefficients.hpp"
 
 namespace binnacle {
@@ -46,6 +48,16 @@ double directive_force_ratio(const Coefficients& c, double compass_course_rad, d
 /// The residual of eq. (1): sin δ − A cos δ − B sin KK − C cos KK − D sin(2KK+δ) − E cos(2KK+δ).
 /// Zero on the model's curve.
 double equation1_residual(const Coefficients& c, double compass_course_rad, double deviation_rad) noexcept;
+
+/// One observation's row of eq. (1) as a linear equation in A…E, with δ observed on the compass course KK
+/// (radians): a·(A, B, C, D, E) = rhs, a = [cos δ, sin KK, cos KK, sin(2KK+δ), cos(2KK+δ)], rhs = sin δ,
+/// all dimensionless. The swing's least squares (analyze_swing) and the monitor's running estimate are
+/// built of these rows (each divided by equation1_slope to make the misfit radians of δ).
+struct Equation1Row {
+    std::array<double, 5> a{};  ///< the coefficients of A, B, C, D, E
+    double rhs = 0;             ///< sin δ
+};
+Equation1Row equation1_row(double compass_course_rad, double deviation_rad) noexcept;
 
 /// ∂(eq. (1) residual)/∂δ = cos δ + A sin δ − D cos(2KK+δ) + E sin(2KK+δ): converts a misfit of eq. (1)
 /// into radians of deviation.

@@ -4,8 +4,7 @@
 //
 //   $HCHDG,x.x,y.y,a,z.z,b*hh<CR><LF>   compass (magnetic sensor) heading, deviation E/W, variation E/W
 //   $HCHDT,x.x,T*hh<CR><LF>             true heading = compass + deviation + variation
-// The checksum is the XOR of every character between '$' and '*', two upper-case hex digits (NMEA 0183
-// §5.3.1). Angles are written with one decimal (the sensors' resolution), headings in [0, 360).
+// The framing and the checksum are sentence_writer.hpp's (with_checksum). Angles are written with one decimal (the sensors' resolution), headings in [0, 360).
 //
 // Signal K (signalk.org, specification 1.7, "Delta format"): one JSON object
 //   {"context":"vessels.self","updates":[{"source":{"label":"binnacle"},"timestamp":"…Z",
@@ -17,11 +16,9 @@
 #include <string>
 #include <string_view>
 
-namespace binnacle::nmea {
+#include "binnacle/nmea/sentence_writer.hpp"  // with_checksum, for the callers that wrote sentences through here
 
-/// "HCHDG,…" → "$HCHDG,…*hh\r\n" (the checksum is nmea.hpp's). The body must not hold '$', '*', CR or LF (not checked: callers
-/// build it from numbers).
-std::string with_checksum(std::string_view body);
+namespace binnacle::nmea {
 
 /// HDG from the compass heading (degrees, any value: reduced to [0, 360)) and, when known, the deviation
 /// and the variation (degrees, east positive); an absent value leaves its two fields null. `talker` is

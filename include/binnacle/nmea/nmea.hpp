@@ -25,6 +25,7 @@
 #pragma once
 
 #include <array>
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -354,10 +355,33 @@ void for_each_sentence(std::string_view buffer, const ParserOptions& options, Pa
 }
 
 /// The checksum of a sentence body: the XOR of every byte of `body` (the text between '$' or '!' and
-/// '*'). For writing sentences in tests and tools.
+/// '*'), NMEA 0183 §5.3.1. The one checksum: parse_sentence verifies it, sentence_writer.hpp writes it.
+/// At run time a body of eight bytes or more is read eight bytes at a time, the last word being the eight
+/// bytes that end the body shifted past those already read (nothing outside the body is read), and the
+/// XOR of the words is folded into one byte: the XOR of bytes does not depend on their order.
 constexpr std::uint8_t checksum(std::string_view body) noexcept {
-    std::uint8_t sum = 0;
-    for (const char c : body) sum = static_cast<std::uint8_t>(sum ^ static_cast<std::uint8_t>(c));
+    const std::size_t n = body.size();
+    std::size_t i = 0;
+    std::uint64_t x = 0;
+    if (!std::is_constant_evaluated() && n >= 8) {
+        const auto load = [p = body.data()](std::size_t at) noexcept {
+            std::uint64_t w;
+            std::memcpy(&w, p + at, sizeof w);
+            return w;
+        };
+        for (; i + 8 <= n; i += 8) x ^= load(i);
+        if (i < n) {
+            const auto seen = static_cast<unsigned>(8 - (n - i));  // bytes of the last word already read
+            const std::uint64_t w = load(n - 8);
+            x ^= std::endian::native == std::endian::little ? w >> (8 * seen) : w << (8 * seen);
+            i = n;
+        }
+        x ^= x >> 32;
+        x ^= x >> 16;
+        x ^= x >> 8;
+    }
+    auto sum = static_cast<std::uint8_t>(x);
+    for (; i < n; ++i) sum = static_cast<std::uint8_t>(sum ^ static_cast<std::uint8_t>(body[i]));
     return sum;
 }
 

@@ -130,7 +130,7 @@ private:
 };
 
 /// Seconds since the Unix epoch of a UTC calendar date and time (proleptic Gregorian), exact for whole
-/// seconds: days_from_civil (H. Hinnant's algorithm) × 86400 + the time of day.
+/// seconds: calendar::unix_seconds (core/calendar.hpp), month 1–12, day 1–31.
 double unix_seconds(int year, int month, int day, int hour, int minute, double second) noexcept;
 
 }  // namespace binnacle::nmea

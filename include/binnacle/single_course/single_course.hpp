@@ -51,6 +51,16 @@ struct SingleCourseSolution {
     HeadingCheck target;             ///< after both: the table's deviation on this heading
 };
 
+/// Δ₁ of eq. (3): sin δ − A cos δ − D sin(2KK+δ) − E cos(2KK+δ), dimensionless, from the table's A, D, E
+/// (exact) and δ observed on the compass course KK (radians). Eq. (2): B sin KK + C cos KK = Δ₁.
+double equation3_delta1(const Coefficients& table, double compass_course_rad, double deviation_rad) noexcept;
+
+/// Δ₂ of eq. (6): H_k/(λH) − cos δ − A sin δ − D cos(2KK+δ) + E sin(2KK+δ), dimensionless, from the table's
+/// A, D, E and λ, δ on the compass course KK (radians) and the directive-force ratio H_k/H measured there.
+/// Eq. (5): B cos KK − C sin KK = Δ₂.
+double equation6_delta2(const Coefficients& table, double lambda, double compass_course_rad, double deviation_rad,
+                        double hk_ratio) noexcept;
+
 /// The bare exact solution, eqs. (3), (6), (8), in radians and without checks: B and C (dimensionless)
 /// from the table's A, D, E, λ and one observation (compass course and deviation in radians, H_k/H).
 struct RestoredBC {
