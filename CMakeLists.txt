@@ -11,6 +11,7 @@ option(BINNACLE_WERROR "Treat compiler warnings as errors" OFF)
 option(BINNACLE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(BINNACLE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(BINNACLE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(BINNACLE_CLI_TESTS "Build the test suites that run the program (label cli); the asan preset has only those labelled sanitize" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)

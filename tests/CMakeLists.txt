@@ -9,8 +9,15 @@ add_subdirectory(support)
 # One GoogleTest executable, its tests discovered into CTest with the labels. Labels say what a test is:
 # `unit` (the library in-process: unit and property tests, refereed by the simulator) or `cli` (runs the
 # binnacle executable as a process); scripts/test asan runs the `unit` ones under the sanitizers.
+#
+# BINNACLE_CLI_TESTS=OFF (the asan preset) leaves out the `cli` suites, but for those also labelled
+# `sanitize` (the CLI under hostile input): under ASan every run of the program costs a sanitizer start-up,
+# and the whole `cli` set would not fit CI's budget (docs/performance.md says what runs where).
 function(binnacle_test_suite name)
   cmake_parse_arguments(PARSE_ARGV 1 s "" "TIMEOUT" "LABELS;SOURCES;LINK")
+  if(NOT BINNACLE_CLI_TESTS AND "cli" IN_LIST s_LABELS AND NOT "sanitize" IN_LIST s_LABELS)
+    return()
+  endif()
   if(NOT s_TIMEOUT)
     set(s_TIMEOUT 120)
   endif()
@@ -36,6 +43,8 @@ add_subdirectory(simulation)
 add_subdirectory(render)
 add_subdirectory(cli)
 add_subdirectory(workbench)
-add_subdirectory(golden)
 add_subdirectory(layering)
-add_subdirectory(install)
+if(BINNACLE_CLI_TESTS)
+  add_subdirectory(golden)
+  add_subdirectory(install)
+endif()
