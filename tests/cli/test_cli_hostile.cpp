@@ -5,10 +5,7 @@
 //   * nothing on stdout (no JSON);
 //   * with -o out.csv nothing is written: a missing out.csv stays missing, an existing one unchanged, and
 //     no temporary file is left in the directory.
-// A case with a known bug in the CLI carries a note; when exactly that check fails the test is skipped
-// with "BUG: …" (and passes again once the bug is fixed).
 #include <functional>
-#include <iostream>
 #include <optional>
 #include <ostream>
 #include <random>
@@ -20,8 +17,6 @@
 namespace binnacle::clitest {
 namespace {
 
-enum class Known { none, not_named, exit_status };
-
 struct Hostile {
     std::string name;
     /// Files written to the test directory before the run: name and a generator of the contents
@@ -32,8 +27,6 @@ struct Hostile {
     std::function<std::string()> input;  ///< standard input; empty: /dev/null
     /// The stderr line must contain each of these (the input's name, "name:line", the field).
     std::vector<std::string> mentions;
-    Known known = Known::none;
-    std::string bug;  ///< what is wrong, for the BUG: skip message
 };
 
 void PrintTo(const Hostile& h, std::ostream* os) { *os << h.name; }
@@ -58,9 +51,9 @@ std::string ship_path() { return (examples_dir() / "ship.json").string(); }
 
 Hostile make(std::string name, std::vector<std::pair<std::string, std::function<std::string()>>> files,
              std::vector<std::string> dirs, std::vector<std::string> args, std::function<std::string()> input,
-             std::vector<std::string> mentions, Known known = Known::none, std::string bug = {}) {
+             std::vector<std::string> mentions) {
     return Hostile{std::move(name), std::move(files), std::move(dirs), std::move(args), std::move(input),
-                   std::move(mentions), known, std::move(bug)};
+                   std::move(mentions)};
 }
 
 std::vector<Hostile> cases() {
@@ -222,34 +215,23 @@ std::vector<Hostile> cases() {
 
 class HostileInput : public CliTest, public ::testing::WithParamInterface<Hostile> {
 protected:
-    /// Runs one variant and checks the contract. `files_ok` checks the directory afterwards and returns
-    /// what is wrong with it. Violations that are the case's known bug are returned (for the skip); the
-    /// others fail the test. When the known bug is a wrong exit status and the status is wrong, the rest
-    /// (stdout, stderr, files) follows from it and counts as known too.
-    std::vector<std::string> run_variant(const Hostile& h, const std::vector<std::string>& args, const std::string& label,
-                                         const std::function<std::vector<std::string>()>& files_ok) {
+    /// Runs one variant and checks the contract; `files_ok` checks the directory afterwards and returns
+    /// what is wrong with it. Every violation fails the test.
+    void run_variant(const Hostile& h, const std::vector<std::string>& args, const std::string& label,
+                     const std::function<std::vector<std::string>()>& files_ok) {
         std::optional<std::string> input;
         if (h.input) input = h.input();
         const RunResult r = bn(args, input);
-        const bool status_ok = r.exited && r.exit_code == 2;
-        const bool all_known = !status_ok && h.known == Known::exit_status;
-        std::vector<std::string> failures, known;
-        auto fail = [&](Known kind, const std::string& what) {
-            (all_known || (kind != Known::none && kind == h.known) ? known : failures).push_back(what);
-        };
-        if (!status_ok) fail(Known::exit_status, "exit status is not 2");
-        if (!r.out.empty()) fail(Known::none, "something on stdout");
+        std::vector<std::string> failures;
+        if (!(r.exited && r.exit_code == 2)) failures.push_back("exit status is not 2");
+        if (!r.out.empty()) failures.push_back("something on stdout");
         if (count_lines(r.err) != 1 || r.err.empty() || r.err.back() != '\n')
-            fail(Known::none, "stderr is not exactly one line");
-        if (r.err.rfind("binnacle: ", 0) != 0) fail(Known::none, "stderr does not start with \"binnacle: \"");
+            failures.push_back("stderr is not exactly one line");
+        if (r.err.rfind("binnacle: ", 0) != 0) failures.push_back("stderr does not start with \"binnacle: \"");
         for (const auto& m : h.mentions)
-            if (r.err.find(m) == std::string::npos) fail(Known::not_named, "stderr does not mention \"" + m + "\"");
-        for (const auto& f : files_ok()) fail(Known::none, f);
+            if (r.err.find(m) == std::string::npos) failures.push_back("stderr does not mention \"" + m + "\"");
+        for (const auto& f : files_ok()) failures.push_back(f);
         for (const auto& f : failures) ADD_FAILURE() << label << ": " << f << "\n" << r.describe();
-        std::vector<std::string> notes;
-        for (const auto& k : known) notes.push_back(label + ": " + k + "; exit " + std::to_string(r.exit_code) +
-                                                    ", stderr: " + r.err.substr(0, r.err.find('\n')));
-        return notes;
     }
 };
 
@@ -257,44 +239,33 @@ TEST_P(HostileInput, RefusedCleanlyWithNothingWritten) {
     const Hostile& h = GetParam();
     for (const auto& [name, make] : h.files) write_file(name, make());
     for (const auto& d : h.dirs) fs::create_directory(dir() / d);
-    std::vector<std::string> notes;
-    auto note = [&](std::vector<std::string> n) { notes.insert(notes.end(), n.begin(), n.end()); };
-
     // 1. As given: nothing written anywhere.
     const auto before = listing();
-    note(run_variant(h, h.args, "plain", [&] {
+    run_variant(h, h.args, "plain", [&] {
         return listing() == before ? std::vector<std::string>{} : std::vector<std::string>{"a file was written"};
-    }));
+    });
 
     // 2. With -o out.csv, no such file yet: it must not appear, nor any temporary file.
     std::vector<std::string> with_o = h.args;
     with_o.insert(with_o.end(), {"-o", "out.csv"});
-    note(run_variant(h, with_o, "-o out.csv (absent)", [&] {
+    run_variant(h, with_o, "-o out.csv (absent)", [&] {
         std::vector<std::string> v;
         if (fs::exists(dir() / "out.csv")) v.push_back("out.csv was created");
         if (listing() != before) v.push_back("the directory changed (a temporary file left behind?)");
         fs::remove(dir() / "out.csv");
         return v;
-    }));
+    });
 
     // 3. With -o out.csv over an existing file: left unchanged.
     const std::string sentinel = "compass_course,deviation\n0,1.5\n# keep me\n";
     write_file("out.csv", sentinel);
     const auto before_existing = listing();
-    note(run_variant(h, with_o, "-o out.csv (existing)", [&] {
+    run_variant(h, with_o, "-o out.csv (existing)", [&] {
         std::vector<std::string> v;
         if (read_file("out.csv") != sentinel) v.push_back("the existing out.csv was changed");
         if (listing() != before_existing) v.push_back("the directory changed (a temporary file left behind?)");
         return v;
-    }));
-
-    if (!notes.empty() && !HasFailure()) {
-        std::string all;
-        for (const auto& n : notes) all += "\n  " + n;
-        GTEST_SKIP() << "BUG: " << h.bug << all;
-    }
-    if (notes.empty() && h.known != Known::none)
-        std::cout << "[ NOTE     ] the known bug of this case no longer reproduces: " << h.bug << "\n";
+    });
 }
 
 INSTANTIATE_TEST_SUITE_P(Cli, HostileInput, ::testing::ValuesIn(cases()),

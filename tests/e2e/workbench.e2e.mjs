@@ -21,7 +21,12 @@ const root = path.resolve(here, '../..');
 const exe = path.resolve(process.argv[2] || path.join(root, 'build/ci/binnacle'));
 const outDir = path.resolve(process.argv[3] || path.join(root, 'build/e2e'));
 const chromiumPath = process.env.CHROMIUM || '/usr/bin/chromium';
-const TOL = 0.05; // degrees
+// The inputs are noise-free simulator values typed to 4 decimals of a degree (±0.00005°) and H_k/H to 5
+// (±0.000005), and the pages' data-value attributes carry the server's full value, not the 2-decimal text.
+// The swing's coefficients then differ from the ship's by about 1e-4° at most, the single-course B and C
+// (δ to 1e-4°, and H_k/H to 5e-6, which is 5e-6/λ rad ≈ 3e-4°) by about 6e-4°: 1e-3° holds them all and
+// still catches a coefficient computed the wrong way or shown from a rounded value.
+const TOL = 1e-3; // degrees
 const STEP_TIMEOUT = 20000;
 
 let server = null;

@@ -115,13 +115,14 @@ TEST(MonitorEstimation, MonteCarloStandardErrorsCoverTheTruth) {
     CompassTable table{ship, lambda};
     table.coefficients.B = deg_to_rad(1.0);
     table.coefficients.C = deg_to_rad(-0.5);
-    int within = 0, total = 0, within_full = 0, total_full = 0;
+    int within = 0, total = 0, within_full = 0, total_full = 0, within1 = 0, within1_full = 0;
     for (std::uint64_t seed = 100; seed < 100 + static_cast<std::uint64_t>(testing_scale::trials(100, 25)); ++seed) {
         const VoyageRun r = sail(ship, table, {20, 80, 140, 200, 260, 320}, 1800, seed);
         const auto& bc = r.report.single_course;
         for (const auto& [est, se, tru] : {std::tuple{bc.coefficients.B, bc.std_errors.B, r.truth.B},
                                           std::tuple{bc.coefficients.C, bc.std_errors.C, r.truth.C}}) {
             within += std::abs(est - tru) <= 2 * se;
+            within1 += std::abs(est - tru) <= se;
             ++total;
         }
         ASSERT_TRUE(r.report.full.determined);
@@ -129,19 +130,38 @@ TEST(MonitorEstimation, MonteCarloStandardErrorsCoverTheTruth) {
                    tru = as_array(r.truth);
         for (std::size_t i = 0; i < 5; ++i) {
             within_full += std::abs(est[i] - tru[i]) <= 2 * se[i];
+            within1_full += std::abs(est[i] - tru[i]) <= se[i];
             ++total_full;
         }
     }
     const double rate = static_cast<double>(within) / total, rate_full = static_cast<double>(within_full) / total_full;
+    const double rate1 = static_cast<double>(within1) / total, rate1_full = static_cast<double>(within1_full) / total_full;
     RecordProperty("single_course_within_2se", std::to_string(rate));
     RecordProperty("full_within_2se", std::to_string(rate_full));
-    std::printf("within 2 SE: single-course B, C %.3f (%d), full A-E %.3f (%d)\n", rate, total, rate_full, total_full);
-    // 95.4 % expected; binomial SD ≈ 1.5 % for 200, ≈ 0.9 % for 500 (correlated within a run).
-    // A sanitizer build's 25 voyages (50 and 125 samples) bound the rates more loosely.
+    std::printf("within 2 SE: single-course B, C %.3f (%d), full A-E %.3f (%d); within 1 SE: %.3f, %.3f\n", rate, total,
+                rate_full, total_full, rate1, rate1_full);
+    // Too small standard errors: 95.4 % expected within 2 SE; binomial SD ≈ 1.5 % for 200, ≈ 0.9 % for 500
+    // (correlated within a run). A sanitizer build's 25 voyages (50 and 125 samples) bound the rates more
+    // loosely.
     EXPECT_GE(rate, testing_scale::reduced ? 0.84 : 0.90);
-    EXPECT_LE(rate, testing_scale::reduced ? 1.0 : 0.99);
     EXPECT_GE(rate_full, testing_scale::reduced ? 0.86 : 0.91);
-    EXPECT_LE(rate_full, testing_scale::reduced ? 1.0 : 0.99);
+    // Too large standard errors. The 2-SE rate can be bounded above only with many samples: at 200 and 500,
+    // 99 % (SEs 1.5 times too large give 99.5 %); at the sanitizer build's 50 and 125, 3 binomial SD above
+    // 95.4 % is past 100 %, so there is no upper bound on it there.
+    if (!testing_scale::reduced) {
+        EXPECT_LE(rate, 0.99);
+        EXPECT_LE(rate_full, 0.99);
+    }
+    // The 1-SE rate (68.3 % expected) bounds them at either count: 3 binomial SD above 68.3 % at the
+    // sample's n. B, C: 0.782 for 200, 0.881 for 50; A-E: 0.745 for 500, 0.808 for 125; both together:
+    // 0.736 for 700, 0.788 for 175. Measured with these seeds: B, C 0.645 (200) and 0.680 (50); A-E 0.612
+    // (500) and 0.616 (125). SEs 1.3 times too large break the bounds of the full count (B, C 0.785, A-E
+    // 0.760), 1.5 times too large those of the sanitizer build (together 0.834).
+    const auto upper_1se = [](int n) { return 0.6827 + 3 * std::sqrt(0.6827 * 0.3173 / n); };
+    EXPECT_LE(rate1, upper_1se(total)) << "single-course B, C within 1 SE: the standard errors are too large";
+    EXPECT_LE(rate1_full, upper_1se(total_full)) << "full A-E within 1 SE: the standard errors are too large";
+    EXPECT_LE(static_cast<double>(within1 + within1_full) / (total + total_full), upper_1se(total + total_full))
+        << "all within 1 SE: the standard errors are too large";
 }
 
 TEST(MonitorEstimation, ExternalObservationsFeedTheSameEstimator) {

@@ -10,6 +10,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -229,6 +231,98 @@ TEST_F(NmeaCli, TheOutputDeviationIsTheTables) {
     ASSERT_TRUE(p.ok()) << out;
     EXPECT_NEAR(*p.get_if<nmea::Hdg>()->deviation_deg, std::round(delta * 180 / M_PI * 10) / 10, 1e-9) << out;
     EXPECT_NEAR(*p.get_if<nmea::Hdg>()->variation_deg, 0.0, 1e-12);
+}
+
+/// Every JSON value in the text, in order (the periodic reports one a line, then the final one, indented).
+std::vector<json> json_values(const std::string& text) {
+    std::vector<json> v;
+    std::istringstream in(text);
+    while ((in >> std::ws).peek() != std::char_traits<char>::eof()) {
+        json j;
+        try {
+            in >> j;
+        } catch (const json::exception& e) {
+            ADD_FAILURE() << "not a sequence of JSON values: " << e.what() << "\n" << text.substr(0, 2000);
+            break;
+        }
+        v.push_back(std::move(j));
+    }
+    return v;
+}
+
+/// "2026-06-01T04:00:00.100Z $GPRMC,..." → Unix seconds of the logger's stamp.
+double iso_stamp(const std::string& line) {
+    std::tm tm{};
+    double sec = 0;
+    EXPECT_EQ(std::sscanf(line.c_str(), "%4d-%2d-%2dT%2d:%2d:%lfZ", &tm.tm_year, &tm.tm_mon, &tm.tm_mday, &tm.tm_hour,
+                          &tm.tm_min, &sec),
+              6)
+        << line;
+    tm.tm_year -= 1900;
+    tm.tm_mon -= 1;
+    return static_cast<double>(::timegm(&tm)) + sec;
+}
+
+TEST_F(NmeaCli, ReportEveryPrintsAReportEveryNSecondsOfFeedTime) {
+    // docs/monitor.md: the report at the end, and with --report-every N one more every N seconds of feed
+    // time (one JSON object each with --json). The feed's span is read from the simulated log's own stamps.
+    voyage("voyage.json");
+    const std::string log = read_file("v.nmea");
+    ASSERT_FALSE(log.empty());
+    const std::string first_line = log.substr(0, log.find('\n'));
+    const std::string trimmed = log.substr(0, log.find_last_not_of('\n') + 1);
+    const std::string last_line = trimmed.substr(trimmed.rfind('\n') + 1);
+    const double t0 = iso_stamp(first_line), t1 = iso_stamp(last_line), span = t1 - t0;
+    ASSERT_GT(span, 5 * 3600.0) << "the example voyage is about 6 hours";
+
+    const std::vector<std::string> base = {"nmea", "v.nmea", "--coefficients", "0.3,1.0,-1.1,1.3,0.4", "--lambda", "0.92"};
+    auto with = [&](std::vector<std::string> extra) {
+        std::vector<std::string> a = base;
+        a.insert(a.end(), extra.begin(), extra.end());
+        return a;
+    };
+    const json alone = bn_json(with({"--json"}));
+    ASSERT_TRUE(alone.is_object());
+    EXPECT_NEAR(alone.at("time").get<double>(), t1, 1.0) << "the final report is at the end of the feed";
+
+    for (const double every : {3600.0, 5000.0, 7000.0, 1000.0}) {
+        SCOPED_TRACE("--report-every " + fixed(every));
+        // Feed lines are at most 1 s apart, so report k comes within k seconds after t0 + k·N; no multiple of
+        // N may fall that close to the end, or the count would be ambiguous.
+        const double periods = span / every;
+        ASSERT_GT(periods - std::floor(periods), 0.05) << "pick another N";
+        const auto expected = static_cast<std::size_t>(std::floor(periods));
+
+        const RunResult r = bn(with({"--json", "--report-every", fixed(every)}));
+        ASSERT_EQ(r.exit_code, 0) << r.describe();
+        EXPECT_TRUE(r.err.empty()) << r.err;
+        const std::vector<json> reports = json_values(r.out);
+        ASSERT_EQ(reports.size(), expected + 1) << "floor(" << span << " s / " << every << " s) periodic reports and the final one";
+        for (std::size_t k = 0; k < expected; ++k) {
+            const double t = reports[k].at("time").get<double>(), due = t0 + static_cast<double>(k + 1) * every;
+            EXPECT_GE(t, due - 1e-6) << "report " << k + 1;
+            EXPECT_LE(t, due + static_cast<double>(k + 1)) << "report " << k + 1;
+            if (k > 0) {
+                EXPECT_GT(reports[k].at("counts").at("sentences").get<long>(),
+                          reports[k - 1].at("counts").at("sentences").get<long>());
+            }
+        }
+        // The periodic reports are in addition: the last one is the report of a run without the option.
+        EXPECT_EQ(reports.back(), alone);
+
+        // The text report likewise, each starting "Deviation monitor (".
+        const RunResult t = bn(with({"--report-every", fixed(every)}));
+        ASSERT_EQ(t.exit_code, 0) << t.describe();
+        std::size_t headings = 0;
+        for (auto p = t.out.find("Deviation monitor ("); p != std::string::npos; p = t.out.find("Deviation monitor (", p + 1))
+            ++headings;
+        EXPECT_EQ(headings, expected + 1) << t.out.substr(0, 3000);
+    }
+    // A period longer than the feed gives the final report only, as does no --report-every.
+    EXPECT_EQ(json_values(bn(with({"--json", "--report-every", fixed(span + 10)})).out).size(), 1u);
+    const RunResult plain = bn(with({}));
+    ASSERT_EQ(plain.exit_code, 0) << plain.describe();
+    EXPECT_EQ(plain.out.find("Deviation monitor ("), plain.out.rfind("Deviation monitor (")) << "exactly one report";
 }
 
 TEST_F(NmeaCli, HostileLogsAreCountedNeverFatal) {

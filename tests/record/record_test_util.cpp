@@ -42,11 +42,6 @@ const std::string& writer_path() {
 }
 fs::path examples_dir() { return fs::path(BINNACLE_EXAMPLES_DIR); }
 
-bool run_known_bugs() {
-    const char* v = std::getenv("BINNACLE_RECORD_RUN_BUGS");
-    return v && *v;
-}
-
 bool sanitized_build() {
 #if defined(__SANITIZE_ADDRESS__)
     return true;

@@ -29,15 +29,6 @@ const std::string& exe_path();
 const std::string& writer_path();
 fs::path examples_dir();
 
-/// True when BINNACLE_RECORD_RUN_BUGS is set: the tests of known bugs then run instead of being skipped.
-bool run_known_bugs();
-/// At the top of a test of a known bug: `KNOWN_BUG() << "BUG: what is wrong";` skips it (so that the
-/// suite stays green) unless BINNACLE_RECORD_RUN_BUGS is set.
-#define KNOWN_BUG()                               \
-    if (::binnacle::rectest::run_known_bugs()) { \
-    } else                                        \
-        GTEST_SKIP()
-
 /// True in an AddressSanitizer build (slower: longer runs where a test needs enough work done).
 bool sanitized_build();
 

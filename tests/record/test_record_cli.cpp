@@ -208,6 +208,70 @@ TEST_F(CliRecord, HistoryInDateOrderAcrossAdjustments) {
     EXPECT_EQ(sj["compasses"][0]["state"], "prolonged");
 }
 
+TEST_F(CliRecord, SwingRecordKeepsTheCorrectorsFile) {
+    // A corrector file of our own (every value unlike examples/correctors.json), recorded with the swing:
+    // the export gives back, corrector by corrector, what the file says; a swing recorded without it has
+    // only its --corrector.
+    spit(file("after.json"), R"({
+      "note": "after the adjustment",
+      "b_magnets": {"count": 3, "depth_m": 0.41, "red_ends": "aft"},
+      "c_magnets": {"count": 2, "depth_m": 0.27, "red_ends": "starboard"},
+      "spheres": {"placement": "fore_and_aft", "radius_m": 0.0508, "distance_m": 0.29},
+      "bar": {"side": "aft", "length_m": 0.2},
+      "heeling_magnet": {"count": 0, "depth_m": 0.5, "red_ends": "down"}
+    })");
+    bn_ok({"vessel", "add", "--name", "Example", "--imo", "9074729", "--db", db()});
+    bn_ok({"compass", "add", "--vessel", "9074729", "--role", "standard", "--db", db()});
+    bn_ok({"swing", "record", swing(), "--vessel", "9074729", "--date", "2026-11-28", "--correctors-file",
+           file("after.json").string(), "--corrector", "heeling magnet;1;red up;bucket 2", "--db", db()});
+    bn_ok({"swing", "record", swing(), "--vessel", "9074729", "--date", "2027-11-20", "--corrector",
+           "heeling magnet;1;red up;bucket 2", "--db", db()});
+    bn_ok({"swing", "record", swing(), "--vessel", "9074729", "--date", "2028-11-20", "--correctors-file",
+           (examples_dir() / "correctors.json").string(), "--db", db()});
+
+    const json e = parse_json(cli_export(db()), "export");
+    const json& adjs = e["vessels"][0]["compasses"][0]["adjustments"];
+    ASSERT_EQ(adjs.size(), 3u) << e.dump(1);
+    auto summary = [](const json& correctors) {
+        std::vector<std::string> v;
+        for (const json& c : correctors)
+            v.push_back(c.value("kind", "?") + " | " + (c["count"].is_number() ? c["count"].dump() : "-") + " | " +
+                        c.value("side", "?") + " | " + c.value("position", "?"));
+        return v;
+    };
+    const std::vector<std::string> from_file = {
+        "B magnets | 3 | red aft | depth 41.0 cm",
+        "C magnets | 2 | red starboard | depth 27.0 cm",
+        "D spheres | 2 | fore-and-aft | radius 5.08 cm at 29.0 cm",
+        "Flinders bar | - | aft | length 0.200 m (7.9 in)",
+        "heeling magnet | 0 |  | empty",
+    };
+    const std::string by_option = "heeling magnet | 1 | red up | bucket 2";
+    std::vector<std::string> both = from_file;
+    both.push_back(by_option);
+    for (const json& a : adjs) {
+        SCOPED_TRACE(a.value("date", "?"));
+        if (a["date"] == "2026-11-28") EXPECT_EQ(summary(a["correctors"]), both) << "the file's, then --corrector";
+        else if (a["date"] == "2027-11-20") EXPECT_EQ(summary(a["correctors"]), std::vector<std::string>{by_option});
+        else
+            // examples/correctors.json: 2 B magnets red forward at 0.38 m, 1 C red port at 0.33 m, spheres
+            // athwartship radius 0.0635 m at 0.33 m, the bar forward 0.15 m, 1 heeling magnet red up at 0.45 m.
+            EXPECT_EQ(summary(a["correctors"]),
+                      (std::vector<std::string>{"B magnets | 2 | red forward | depth 38.0 cm",
+                                                "C magnets | 1 | red port | depth 33.0 cm",
+                                                "D spheres | 2 | athwartship | radius 6.35 cm at 33.0 cm",
+                                                "Flinders bar | - | forward | length 0.150 m (5.9 in)",
+                                                "heeling magnet | 1 | red up | depth 45.0 cm"}));
+    }
+
+    // A corrector file that is not one is refused and stores nothing.
+    spit(file("bad.json"), R"({"b_magnets": {"count": 3, "depth_m": 0.41, "red_ends": "sideways"}})");
+    const std::string before = cli_export(db());
+    bn_bad({"swing", "record", swing(), "--vessel", "9074729", "--date", "2029-01-01", "--correctors-file",
+            file("bad.json").string(), "--db", db()});
+    EXPECT_EQ(cli_export(db()), before);
+}
+
 TEST_F(CliRecord, RecordFileFromOptionEnvironmentAndDefault) {
     const std::string env_db = file("env.db").string();
     bn_ok({"vessel", "add", "--name", "From env"}, {{"BINNACLE_DB", env_db}});

@@ -312,12 +312,28 @@ TEST_F(Kill, SingleLibraryCallsAreAtomicWithoutATransaction) {
     const double t_one = time_run({writer_path(), db.string(), "bare", "1", "1"});
     std::mt19937 rng(kSeed + 4);
     Stats st;
-    for (int cycle = 0; st.kills < 20 && cycle < 60; ++cycle) {
-        const double d = std::uniform_real_distribution<double>(t_one, 3 * t_one + 100)(rng);
+    // Kills that came after at least one adjustment was reported written: without them the test would
+    // only show that a record nobody wrote to is fine. On a loaded machine a run may be slower than the
+    // timed one and be killed before its first write; the kill moments then stretch (×1.5 after each such
+    // cycle, at most ×30) and the cycles go on until some kills came after writes.
+    int killed_after_writes = 0;
+    double stretch = 1.0;
+    for (int cycle = 0; (st.kills < 20 || killed_after_writes < 3) && cycle < 120; ++cycle) {
+        const double d = stretch * std::uniform_real_distribution<double>(t_one, 3 * t_one + 100)(rng);
+        const int kills_before = st.kills;
         const ProcResult r = run_and_kill({writer_path(), db.string(), "bare", "100000", std::to_string(rng())}, d, st);
-        check_record(db, committed_uids(r.out), {-1, false}, "bare writer killed after " + std::to_string(d) + " ms");
+        const auto written = committed_uids(r.out);
+        if (st.kills > kills_before && !written.empty()) ++killed_after_writes;
+        else if (written.empty()) stretch = std::min(stretch * 1.5, 30.0);
+        check_record(db, written, {-1, false}, "bare writer killed after " + std::to_string(d) + " ms");
         if (HasFailure()) break;
     }
+    std::printf("[ kill     ] bare writer: %d kills (%d after writes), %d runs finished first (one write %.0f ms)\n",
+                st.kills, killed_after_writes, st.finished, t_one);
+    // Every run writes up to 100000 adjustments, so each one must have ended by the SIGKILL.
+    EXPECT_GE(st.kills, 20) << "the writer was not killed (by SIGKILL) as often as it was started";
+    EXPECT_EQ(st.finished, 0) << "a writer of 100000 adjustments ended before its kill";
+    EXPECT_GE(killed_after_writes, 3) << "hardly a kill came after a write was committed: the test proved little";
 }
 
 // ---- readers while a writer writes ------------------------------------------------------------------------
@@ -375,7 +391,9 @@ protected:
 
     /// Readers (two threads through the library, one through `binnacle export`) for `seconds` while the
     /// writer adds adjustments; returns what they saw.
-    void read_while_writing(const fs::path& db, double seconds, bool snapshot, ReadLog& log, int& written) const {
+    /// The writer keeps writing (up to a minute more) until it has committed `min_written` adjustments.
+    void read_while_writing(const fs::path& db, double seconds, bool snapshot, ReadLog& log, int& written,
+                            int min_written) const {
         // A steady writer: small adjustments and a short pause after each commit, so that the record stays
         // small enough for many reads.
         Child writer({writer_path(), db.string(), "tx", "100000", "99", "40", sanitized_build() ? "15" : "6"}, dir(), dir());
@@ -417,14 +435,20 @@ protected:
             }
         });
         writer.run_for(seconds * 1000.0);
-        // On a loaded machine (CI on two cores, sanitizers) the readers may have finished few reads in that
-        // time: keep the writer writing, up to a minute more, until they have read enough to prove something.
-        for (int extra = 0; log.reads.load() < 5 && extra < 120; ++extra) writer.run_for(500.0);
+        // On a loaded machine (CI on two cores, sanitizers) the readers may have finished few reads, or the
+        // writer committed few adjustments, in that time: keep the writer writing, up to a minute more, until
+        // there are enough of both to prove something.
+        auto committed_so_far = [&] { return static_cast<int>(committed_uids(writer.out_so_far()).size()); };
+        for (int extra = 0; (log.reads.load() < 5 || committed_so_far() < min_written) && extra < 120; ++extra)
+            writer.run_for(500.0);
         stop = true;
         for (auto& t : readers) t.join();
         writer.signal(SIGKILL);
         const ProcResult w = writer.wait();
         EXPECT_EQ(w.err.find("binnacle_record_writer:"), std::string::npos) << "the writer failed: " << w.describe();
+        // It was still writing (100000 adjustments) when the readers stopped, so the SIGKILL ended it.
+        EXPECT_TRUE(!w.exited && w.term_signal == SIGKILL)
+            << "the writer was not killed by SIGKILL: it stopped writing while the readers read. " << w.describe();
         written = static_cast<int>(committed_uids(w.out).size());
         check_record(db, committed_uids(w.out), {-1, true}, "after the readers");
     }
@@ -435,7 +459,7 @@ TEST_F(Concurrency, ReadersWhileAWriterWritesSeeNoErrorsAndWholeAdjustments) {
     seed_record(db, 30);
     ReadLog log;
     int written = 0;
-    read_while_writing(db, sanitized_build() ? 4.0 : 2.5, false, log, written);
+    read_while_writing(db, sanitized_build() ? 4.0 : 2.5, false, log, written, 5);
     for (const auto& e : log.errors) ADD_FAILURE() << e;
     std::printf("[ readers  ] %d reads while the writer committed %d adjustments\n", log.reads.load(), written);
     EXPECT_GE(log.reads.load(), 5);
@@ -447,9 +471,12 @@ TEST_F(Concurrency, AnExportIsOneSnapshot) {
     seed_record(db, 150);
     ReadLog log;
     int written = 0;
-    read_while_writing(db, sanitized_build() ? 5.0 : 3.0, true, log, written);
+    read_while_writing(db, sanitized_build() ? 5.0 : 3.0, true, log, written, 5);
     for (const auto& e : log.errors) ADD_FAILURE() << e;
+    std::printf("[ readers  ] %d snapshot reads while the writer committed %d adjustments\n", log.reads.load(), written);
     EXPECT_GE(log.reads.load(), 5);
+    // The snapshot property is only tested when exports were read while transactions were committed.
+    EXPECT_GE(written, 5) << "the writer hardly wrote: the test proved little";
 }
 
 TEST_F(Concurrency, WritersRacingToCreateTheRecord) {

@@ -1,5 +1,5 @@
 // `binnacle observe` (sun, amplitude, leading-line, bearing, gyro, gnss, cog) and `binnacle actualize
-// --observation`, end to end: the real executable run as a process (tests/cli/cli_harness.hpp) in a
+// --observation`, end to end: the real executable run as a process (tests/support/cli_harness.hpp) in a
 // temporary directory; stdout, stderr, exit status and the files written checked.
 //
 // The referees: hand arithmetic (deviation = true − variation − compass), GeographicLib's geodesic called

@@ -184,7 +184,7 @@ TEST(SimulatedAdjustment, TheStatedStandardErrorsHold) {
     SimulatedAdjusterOptions noisy;
     noisy.reading_sd_deg = 0.3;
     noisy.setting_sd_deg = 0.0;  // the session's σ covers the reading; the setting error is its τ prior
-    int within = 0, total = 0;
+    int within = 0, within1 = 0, total = 0;
     for (int i = 0; i < testing_scale::trials(150, 40); ++i) {
         const Case c = large_ship(rng);
         AdjustOptions o;
@@ -198,12 +198,23 @@ TEST(SimulatedAdjustment, TheStatedStandardErrorsHold) {
         for (auto [est, truth, s] : {std::tuple{e.B, t.B, se.B}, std::tuple{e.C, t.C, se.C}, std::tuple{e.D, t.D, se.D}}) {
             ++total;
             if (std::fabs(est - truth) <= 2 * s) ++within;
+            if (std::fabs(est - truth) <= s) ++within1;
         }
     }
-    const double rate = static_cast<double>(within) / total;
-    // 95 % expected: 450 samples bound it to 90–99 %; the 120 of a sanitizer build to 85–100 %.
+    const double rate = static_cast<double>(within) / total, rate1 = static_cast<double>(within1) / total;
+    // Too small standard errors: 95 % expected within 2 SE, at least 90 % of 450 samples, 85 % of the 120
+    // of a sanitizer build.
     EXPECT_GT(rate, testing_scale::reduced ? 0.85 : 0.90) << rate;
-    EXPECT_LT(rate, testing_scale::reduced ? 1.0001 : 0.99) << rate;
+    // Too large standard errors. Within 2 SE at most 99 % of 450; of 120, 3 binomial SD above 95 % is past
+    // 100 %, so a sanitizer build has no upper bound on the 2-SE rate.
+    if (!testing_scale::reduced) {
+        EXPECT_LT(rate, 0.99) << rate;
+    }
+    // Within 1 SE (68.3 % expected) at most 3 binomial SD above: 0.749 of 450, 0.810 of 120. Measured
+    // with these ships: 0.724 of 450, 0.675 of 120. SEs 1.2 times too large give 0.791 of 450, 1.5 times
+    // 0.825 of 120.
+    const double upper_1se = 0.6827 + 3 * std::sqrt(0.6827 * 0.3173 / total);
+    EXPECT_LE(rate1, upper_1se) << "within 1 SE: the standard errors are too large";
 }
 
 TEST(SimulatedAdjustment, ASlippedCorrectorIsCaught) {
