@@ -10,5 +10,7 @@ binnacle_test_suite(binnacle_sea_tests LABELS unit sea TIMEOUT 120
           test_geodesic_published.cpp test_latitude.cpp test_latitude_montecarlo.cpp test_voyage.cpp)
 binnacle_test_suite(binnacle_sea_cli_tests LABELS cli sea TIMEOUT 120
   SOURCES test_converter.cpp test_cli_field.cpp test_cli_sun.cpp test_cli_observe.cpp test_cli_latitude.cpp)
-target_compile_definitions(binnacle_sea_cli_tests PRIVATE ${sea_definitions})
-add_dependencies(binnacle_sea_cli_tests binnacle_wmm_convert)
+if(TARGET binnacle_sea_cli_tests)  # not in the asan preset (BINNACLE_CLI_TESTS=OFF)
+  target_compile_definitions(binnacle_sea_cli_tests PRIVATE ${sea_definitions})
+  add_dependencies(binnacle_sea_cli_tests binnacle_wmm_convert)
+endif()
