@@ -94,6 +94,9 @@ foreach(t binnacle_cli_common binnacle_cli_heavy binnacle_cli binnacle_cli_full)
   target_compile_options(${t} PRIVATE $<$<CONFIG:Release>:-O1>)
   target_link_libraries(${t} PRIVATE binnacle nlohmann_json::nlohmann_json CLI11::CLI11 binnacle_warnings Threads::Threads)
   target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/apps/binnacle)
+endforeach()
+# Where binnacle looks for binnacle-full when it is not beside it (command_table.cpp).
+foreach(t binnacle_cli binnacle_cli_full)
   target_compile_definitions(${t} PRIVATE BINNACLE_LIBEXEC_DIR="${CMAKE_INSTALL_FULL_LIBEXECDIR}/binnacle")
 endforeach()
 target_precompile_headers(binnacle_cli_common PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <fmt/format.h>

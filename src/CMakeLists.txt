@@ -55,7 +55,7 @@ binnacle_subsystem(sea
   LINK PRIVATE ${GeographicLib_LIBRARIES} PkgConfig::ERFA Eigen3::Eigen)
 target_include_directories(binnacle_sea PRIVATE ${GeographicLib_INCLUDE_DIRS})
 target_compile_definitions(binnacle_sea PRIVATE BINNACLE_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
-  BINNACLE_INSTALL_DATA_DIR="${CMAKE_INSTALL_PREFIX}/share/binnacle")
+  BINNACLE_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/binnacle")
 
 # The compass record: SQLite on disk, its JSON export and import.
 binnacle_subsystem(record

@@ -20,7 +20,7 @@ struct Command {
     Runner (*add)(CLI::App& app);
 };
 
-/// Every command, in the order of `binnacle --help` (light_commands.cpp or full_commands.cpp).
+/// Every command, in the order of `binnacle --help` (command_table.cpp).
 std::span<const Command> command_table();
 
 /// True in binnacle-full, which carries every command.

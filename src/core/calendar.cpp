@@ -47,13 +47,13 @@ int day_of_year(const CivilDate& date) noexcept {
 }
 
 double decimal_year(const CivilDate& date) noexcept {
-    return static_cast<double>(date.year) + (day_of_year(date) - 1) / (is_leap_year(date.year) ? 366.0 : 365.0);
+    return static_cast<double>(date.year) + (day_of_year(date) - 1) / static_cast<double>(days_in_year(date.year));
 }
 
 double decimal_year(std::int64_t unix_ms) noexcept {
     const std::int64_t year = civil_from_days(floor_div(unix_ms, ms_per_day)).year;
     const std::int64_t jan1 = days_from_civil(year, 1, 1).time_since_epoch().count() * ms_per_day;
-    const double year_ms = (is_leap_year(year) ? 366.0 : 365.0) * 86'400'000.0;
+    const double year_ms = static_cast<double>(days_in_year(year)) * static_cast<double>(ms_per_day);
     return static_cast<double>(year) + static_cast<double>(unix_ms - jan1) / year_ms;
 }
 
