@@ -24,6 +24,10 @@ function(binnacle_test_suite name)
   add_executable(${name} ${s_SOURCES})
   target_link_libraries(${name} PRIVATE binnacle_test_support ${s_LINK})
   target_precompile_headers(${name} REUSE_FROM binnacle_test_support)
+  # A suite's files are compiled six at a time as one translation unit (CMake's unity build): each test
+  # file re-instantiates GoogleTest's and the library's templates, which was most of its compile time.
+  # A file whose file-local names collide with another's is renamed, not skipped (tests/README.md).
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
   # Every suite may run the CLI (the harness's exe_path()): build it first.
   add_dependencies(${name} binnacle_cli)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${s_LABELS}" TIMEOUT ${s_TIMEOUT})

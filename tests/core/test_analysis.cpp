@@ -17,8 +17,11 @@
 #include "binnacle/core/coefficients.hpp"
 #include "binnacle/core/error.hpp"
 #include "binnacle/ship/simulator.hpp"
+#include "reference_formulas.hpp"
 
 namespace {
+
+using binnacle::testing::every;
 
 using binnacle::analyze_swing;
 using binnacle::Coefficients;
@@ -33,11 +36,6 @@ using binnacle::rad_to_deg;
 using binnacle::testing::random_scenario;
 using binnacle::testing::Scenario;
 
-std::vector<double> every(double step) {
-    std::vector<double> v;
-    for (double k = 0; k < 360; k += step) v.push_back(k);
-    return v;
-}
 
 const std::vector<double> eight = every(45);
 const std::vector<double> irregular7{10, 55, 133, 170, 222, 281, 333};

@@ -13,8 +13,12 @@
 #include "binnacle/core/angle.hpp"
 #include "binnacle/core/coefficients.hpp"
 #include "binnacle/ship/simulator.hpp"
+#include "reference_formulas.hpp"
 
 namespace {
+
+using binnacle::testing::every;
+using binnacle::testing::seed_eq1;
 
 using binnacle::Coefficients;
 using binnacle::deg_to_rad;
@@ -31,22 +35,12 @@ Coefficients hand_coefficients(const PoissonShip& s, const EarthField& f) {  // 
     return {(s.d - s.b) / (2 * l), (s.P + s.c * f.Z) / (l * f.H), (s.Q + s.f * f.Z) / (l * f.H), (s.a - s.e) / (2 * l),
             (s.d + s.b) / (2 * l)};
 }
-// Eq. (1): sin δ = A cos δ + B sin KK + C cos KK + D sin(2KK + δ) + E cos(2KK + δ)  (as a residual).
-double seed_eq1(const Coefficients& c, double kk, double dev) {
-    return std::sin(dev) - (c.A * std::cos(dev) + c.B * std::sin(kk) + c.C * std::cos(kk) + c.D * std::sin(2 * kk + dev) +
-                            c.E * std::cos(2 * kk + dev));
-}
 // Eq. (4): H_k = λH[cos δ + A sin δ + B cos KK − C sin KK + D cos(2KK + δ) − E sin(2KK + δ)], as H_k/H.
 double seed_eq4(const Coefficients& c, double lambda, double kk, double dev) {
     return lambda * (std::cos(dev) + c.A * std::sin(dev) + c.B * std::cos(kk) - c.C * std::sin(kk) +
                      c.D * std::cos(2 * kk + dev) - c.E * std::sin(2 * kk + dev));
 }
 
-std::vector<double> every(double step) {
-    std::vector<double> v;
-    for (double k = 0; k < 360; k += step) v.push_back(k);
-    return v;
-}
 
 TEST(Errata, SeedDPrintedWithPlusIsWrong) {
     // 1. a = e = 0.1, b = d = 0 (a − e = 0): the iron shields the compass equally on every heading.

@@ -17,8 +17,11 @@
 #include "binnacle/core/error.hpp"
 #include "binnacle/core/model.hpp"
 #include "binnacle/ship/simulator.hpp"
+#include "reference_formulas.hpp"
 
 namespace {
+
+using binnacle::testing::seed_eq1;
 
 using binnacle::Coefficients;
 using binnacle::deg_to_rad;
@@ -224,11 +227,6 @@ TEST(Model, UnattainableCompassCourseThrowsDomainError) {
     EXPECT_NO_THROW((void)binnacle::deviation_on_compass_course(c, deg_to_rad(30)));
 }
 
-/// The seed's eq. (1), typed from the paper: sin δ − [A cos δ + B sin KK + C cos KK + D sin(2KK+δ) + E cos(2KK+δ)].
-double seed_eq1(const Coefficients& c, double kk, double dev) {
-    return std::sin(dev) - (c.A * std::cos(dev) + c.B * std::sin(kk) + c.C * std::cos(kk) + c.D * std::sin(2 * kk + dev) +
-                            c.E * std::cos(2 * kk + dev));
-}
 
 TEST(Model, Equation1ResidualAndSlopeMatchThePaper) {
     std::mt19937_64 rng(0x5eed0204);

@@ -12,7 +12,8 @@
 #include "voyage.hpp"
 
 namespace binnacle {
-namespace {
+// This file's helpers in a namespace of its own: the unity build compiles it with the suite's others.
+namespace alarms {
 
 using testing::Voyage;
 using testing::VoyageSetup;
@@ -238,5 +239,5 @@ TEST(MonitorAlarms, MonitorIsAValue) {
     EXPECT_EQ(b.report().occupied_bins, 2);
 }
 
-}  // namespace
+}  // namespace alarms
 }  // namespace binnacle

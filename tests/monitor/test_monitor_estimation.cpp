@@ -9,7 +9,8 @@
 #include "voyage.hpp"
 
 namespace binnacle {
-namespace {
+// This file's helpers in a namespace of its own: the unity build compiles it with the suite's others.
+namespace estimation {
 
 using testing::Voyage;
 using testing::VoyageSetup;
@@ -188,5 +189,5 @@ TEST(MonitorEstimation, ExternalObservationsFeedTheSameEstimator) {
     for (std::size_t i = 0; i < 5; ++i) EXPECT_NEAR(est[i], tru[i], 5e-3) << i;
 }
 
-}  // namespace
+}  // namespace estimation
 }  // namespace binnacle

@@ -14,7 +14,8 @@
 #include "voyage.hpp"
 
 namespace binnacle {
-namespace {
+// This file's helpers in a namespace of its own: the unity build compiles it with the suite's others.
+namespace observations {
 
 using testing::Leg;
 using testing::Voyage;
@@ -335,5 +336,5 @@ TEST(MonitorObservations, BadOptionsAreRefused) {
     EXPECT_THROW((void)DeviationMonitor({truth, 0.0}, fixed_variation()), InputError);
 }
 
-}  // namespace
+}  // namespace observations
 }  // namespace binnacle

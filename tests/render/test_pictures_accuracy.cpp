@@ -12,7 +12,8 @@
 #include "svg_test_util.hpp"
 
 namespace binnacle::pictest {
-namespace {
+// This file's helpers in a namespace of its own: the unity build compiles it with the suite's others.
+namespace accuracy {
 
 constexpr double rad = 180.0 / 3.14159265358979323846;
 
@@ -109,5 +110,5 @@ TEST(AccuracyPicture, RefusesBadInput) {
     EXPECT_THROW((void)accuracy_svg(CompassTable{}, ActualizeErrors{}, opt), InputError);
 }
 
-}  // namespace
+}  // namespace accuracy
 }  // namespace binnacle::pictest

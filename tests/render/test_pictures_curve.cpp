@@ -14,7 +14,8 @@
 #include "svg_test_util.hpp"
 
 namespace binnacle::pictest {
-namespace {
+// This file's helpers in a namespace of its own: the unity build compiles it with the suite's others.
+namespace curve {
 
 constexpr double rad = 180.0 / 3.14159265358979323846;
 
@@ -168,5 +169,5 @@ TEST(CurvePicture, RefusesAnUnphysicalShipAndBadObservations) {
     EXPECT_THROW((void)deviation_curve_svg(Coefficients{}, {}, opt), InputError);
 }
 
-}  // namespace
+}  // namespace curve
 }  // namespace binnacle::pictest

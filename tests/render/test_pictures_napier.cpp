@@ -13,7 +13,8 @@
 #include "svg_test_util.hpp"
 
 namespace binnacle::pictest {
-namespace {
+// This file's helpers in a namespace of its own: the unity build compiles it with the suite's others.
+namespace napier {
 
 constexpr double rad = 180.0 / 3.14159265358979323846;
 
@@ -200,5 +201,5 @@ TEST(NapierDiagram, LargeDeviationsShrinkTheScaleButKeepTheGeometry) {
     EXPECT_THROW((void)napier_diagram_svg(Coefficients{0, 1.3, 0, 0, 0}, {}), DomainError);
 }
 
-}  // namespace
+}  // namespace napier
 }  // namespace binnacle::pictest

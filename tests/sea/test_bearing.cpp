@@ -14,8 +14,12 @@
 
 #include "binnacle/sea/bearing.hpp"
 #include "binnacle/core/error.hpp"
+#include "reference_formulas.hpp"
 
 namespace {
+
+using binnacle::testing::kDeg;
+using binnacle::testing::angdiff;
 
 using binnacle::BearingErrors;
 using binnacle::GeoPosition;
@@ -24,17 +28,9 @@ using binnacle::InputError;
 constexpr double kA = 6378137.0;            // WGS84 semi-major axis, m
 constexpr double kF = 1 / 298.257223563;    // WGS84 flattening
 constexpr double kE2 = kF * (2 - kF);       // first eccentricity squared
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 double deg(double rad) { return rad / kDeg; }
 
-/// a − b reduced to (−180, 180], written out (independent of binnacle's wrap_180).
-double angdiff(double a, double b) {
-    double d = std::fmod(a - b, 360.0);
-    if (d > 180.0) d -= 360.0;
-    if (d <= -180.0) d += 360.0;
-    return d;
-}
 
 /// Meridian arc length between two latitudes (degrees), by Simpson's rule on the meridional radius of
 /// curvature M(φ) = a(1 − e²)/(1 − e² sin²φ)^{3/2}. With 2000 intervals the quadrature error is far below

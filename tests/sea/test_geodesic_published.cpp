@@ -38,23 +38,19 @@
 #include <vector>
 
 #include "binnacle/sea/bearing.hpp"
+#include "reference_formulas.hpp"
 
 namespace {
 
+using binnacle::testing::kDeg;
+using binnacle::testing::angdiff;
+
 using binnacle::GeoPosition;
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kDistTol = 1e-6;   // m
 constexpr double kAziTol = 1e-8;    // degrees
 constexpr double kMeanRadius = 6371008.8;  // m, only to turn small angles into distances
 
-/// a − b reduced to (−180, 180] (written out here, independent of binnacle's wrap_180).
-double angdiff(double a, double b) {
-    double d = std::fmod(a - b, 360.0);
-    if (d > 180.0) d -= 360.0;
-    if (d <= -180.0) d += 360.0;
-    return d;
-}
 
 std::vector<std::vector<double>> rows(const std::string& text, std::size_t fields) {
     std::vector<std::vector<double>> out;

@@ -15,14 +15,16 @@
 
 #include "binnacle/core/error.hpp"
 #include "binnacle/sea/heading_reference.hpp"
+#include "reference_formulas.hpp"
 
 namespace {
+
+using binnacle::testing::kDeg;
 
 using binnacle::CogConditions;
 using binnacle::HeadingErrors;
 using binnacle::InputError;
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 using binnacle::testing::expect_field;
 using binnacle::testing::input_error;

@@ -23,6 +23,7 @@
 #include "binnacle/core/angle.hpp"
 #include "binnacle/ship/simulator.hpp"
 #include "cli_harness.hpp"
+#include "example_ship.hpp"
 
 #ifndef BINNACLE_EXE
 #error "BINNACLE_EXE must be defined by the build"
@@ -131,8 +132,8 @@ double num(const json& j, const std::string& key) {
 }
 
 // The example ship (examples/ship.json), its table, and a drift of its permanent magnetism.
-const binnacle::PoissonShip kShip{-0.055, 0.004, 0.010, 0.012, -0.095, -0.006, -200, -100};
-const binnacle::EarthField kField{17500, 46000};
+using binnacle::testing::kField;
+using binnacle::testing::kShip;
 
 std::string coefficients_arg(const binnacle::Coefficients& c) {
     const auto d = binnacle::to_degrees(c);

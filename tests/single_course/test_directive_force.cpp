@@ -10,14 +10,15 @@
 #include "binnacle/single_course/directive_force.hpp"
 #include "binnacle/core/error.hpp"
 #include "binnacle/ship/simulator.hpp"
+#include "example_ship.hpp"
 
 namespace {
 
 using binnacle::deg_to_rad;
 using binnacle::InputError;
 
-const binnacle::PoissonShip kShip{-0.055, 0.004, 0.010, 0.012, -0.095, -0.006, -200, -100};
-const binnacle::EarthField kField{17500, 46000};
+using binnacle::testing::kField;
+using binnacle::testing::kShip;
 
 /// H_k (nT) of the example ship on a compass course, from the simulator.
 double hk_nT(double kk_deg) { return binnacle::on_compass_course(kShip, kField, deg_to_rad(kk_deg)).hk_ratio * kField.H; }

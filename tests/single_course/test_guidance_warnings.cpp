@@ -17,6 +17,7 @@
 #include "binnacle/core/error.hpp"
 #include "binnacle/ship/simulator.hpp"
 #include "binnacle/single_course/single_course.hpp"
+#include "example_ship.hpp"
 
 namespace {
 
@@ -28,8 +29,8 @@ using binnacle::rad_to_deg;
 using binnacle::SingleCourseObservation;
 using binnacle::SingleCourseSolution;
 
-const PoissonShip kShip{-0.055, 0.004, 0.010, 0.012, -0.095, -0.006, -200, -100};  // examples/ship.json
-const EarthField kField{17500, 46000};
+using binnacle::testing::kField;
+using binnacle::testing::kShip;  // examples/ship.json
 
 bool contains(const std::string& s, const std::string& needle) { return s.find(needle) != std::string::npos; }
 
