@@ -22,6 +22,9 @@ function(binnacle_subsystem name)
   if(sub_LINK)
     target_link_libraries(binnacle_${name} ${sub_LINK})
   endif()
+  # A subsystem's files are compiled four at a time as one translation unit (CMake's unity build): they
+  # share the same heavy headers (Eigen, nlohmann-json, fmt), parsed and instantiated once a batch.
+  set_target_properties(binnacle_${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
   set_property(GLOBAL APPEND PROPERTY BINNACLE_SUBSYSTEMS binnacle_${name})
 endfunction()
 

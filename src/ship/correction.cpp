@@ -14,24 +14,21 @@
 #include "binnacle/core/angle.hpp"
 #include "binnacle/core/error.hpp"
 #include "binnacle/ship/heel.hpp"
+#include "ship_checks.hpp"
 
 namespace binnacle {
 
 namespace {
 
-constexpr double metres_per_inch = 0.0254;  // exact
-constexpr int max_magnets = 100;
+using detail::bad;
+using detail::check_finite;
+using detail::max_magnets;
+using detail::metres_per_inch;
 // A field change below this is no change (nT): far below what any compass shows (1 nT at H = 18000 nT is
 // 0.003° of deviation), far above the rounding of the sums (~1e-12 of the tray fields).
 constexpr double negligible_field_nT = 1e-6;
 // A coefficient change below this needs no corrector to move (radians of deviation, 6e-11 degrees).
 constexpr double negligible_coefficient = 1e-12;
-
-InputError bad(const std::string& field, const std::string& reason) { return InputError(reason, {}, 0, field); }
-
-void check_finite(double v, const std::string& field, const char* what) {
-    if (!std::isfinite(v)) throw bad(field, fmt::format("{} must be a finite number", what));
-}
 
 std::string deg(double rad, int decimals = 2) { return format_number(rad_to_deg(rad), decimals, true) + "°"; }
 std::string cm(double m) { return format_number(100.0 * m, 1) + " cm"; }

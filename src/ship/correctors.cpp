@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "binnacle/core/error.hpp"
+#include "ship_checks.hpp"
 
 namespace binnacle {
 
@@ -16,14 +17,10 @@ namespace {
 
 // μ0/4π in nT·m³/(A·m²): 1e−7 T·m/A = 100 nT·m/A.
 constexpr double mu0_over_4pi_nT = 100.0;
-constexpr int max_magnets = 100;
-constexpr double metres_per_inch = 0.0254;
-
-InputError bad(const std::string& field, const std::string& reason) { return InputError(reason, {}, 0, field); }
-
-void check_finite(double v, const std::string& field, const char* what) {
-    if (!std::isfinite(v)) throw bad(field, fmt::format("{} must be a finite number", what));
-}
+using detail::bad;
+using detail::check_finite;
+using detail::max_magnets;
+using detail::metres_per_inch;
 
 void check_tray(const MagnetTray& t, double moment, const std::string& name, const std::string& moment_field) {
     if (t.count < 0 || t.count > max_magnets)
