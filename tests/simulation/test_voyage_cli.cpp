@@ -14,6 +14,7 @@
 #include "binnacle/nmea/nmea.hpp"
 #include "binnacle/simulation/voyage.hpp"
 #include "cli_harness.hpp"
+#include "small_voyage.hpp"
 
 namespace {
 
@@ -44,17 +45,7 @@ std::vector<std::string> split_csv(const std::string& line) {
     return out;
 }
 
-/// A small valid voyage: the tests below break one thing at a time.
-json small_voyage() {
-    return json::parse(R"({
-      "name": "test",
-      "ship": {"a": -0.05, "e": -0.09, "d": 0.01, "b": 0.004, "P": 300, "Q": -200},
-      "start": {"time": "2026-06-01T04:00:00Z", "lat": "54°30'N", "lon": 18.9},
-      "legs": [{"course_deg": 90, "speed_kn": 12, "duration_s": 300},
-               {"course_deg": "180", "speed_kn": 12, "duration_min": 5, "turn": "starboard"}],
-      "sensors": {"compass": {"rate_hz": 10}, "gyro": {"error_deg": 0.5}, "rot": {}, "gnss": true}
-    })");
-}
+using binnacle::testing::small_voyage;
 
 class VoyageCli : public CliTest {
   protected:
