@@ -49,21 +49,6 @@ bool sanitized_build() {
 
 // ---- processes --------------------------------------------------------------------------------
 
-namespace {
-std::string shorten(const std::string& s, std::size_t n = 800) {
-    return s.size() <= n ? s : s.substr(0, n) + "... (" + std::to_string(s.size()) + " bytes)";
-}
-}  // namespace
-
-std::string ProcResult::describe() const {
-    std::string s;
-    for (const auto& a : argv) s += (s.empty() ? "" : " ") + (a.size() > 100 ? a.substr(0, 100) + "..." : a);
-    if (timed_out) s += "  -> TIMED OUT";
-    else if (exited) s += "  -> exit " + std::to_string(exit_code);
-    else s += "  -> signal " + std::to_string(term_signal);
-    return s + "\n--- stdout:\n" + shorten(out) + "\n--- stderr:\n" + shorten(err) + "\n";
-}
-
 Child::Child(const std::vector<std::string>& argv, const fs::path& cwd, const fs::path& home, const EnvChanges& env)
     : argv_(argv) {
     std::map<std::string, std::string> vars;
@@ -111,17 +96,7 @@ void Child::run_for(double ms) {
 void Child::signal(int sig) { child_->signal(sig); }
 
 ProcResult Child::wait(int timeout_s) {
-    const system::ProcessResult p = child_->wait(std::chrono::seconds(timeout_s));
-    ProcResult r;
-    r.argv = argv_;
-    r.exited = p.exited;
-    r.exit_code = p.exit_code;
-    r.term_signal = p.term_signal;
-    r.timed_out = p.timed_out;
-    r.out = p.out;
-    r.err = p.err;
-    r.seconds = p.seconds;
-    return r;
+    return ProcResult(argv_, child_->wait(std::chrono::seconds(timeout_s)));
 }
 
 ProcResult run_process(const std::vector<std::string>& argv, const fs::path& cwd, const fs::path& home,

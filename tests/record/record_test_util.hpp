@@ -20,6 +20,7 @@
 
 #include "binnacle/record/record.hpp"
 #include "binnacle/system/process.hpp"
+#include "cli_harness.hpp"
 
 namespace binnacle::rectest {
 
@@ -36,16 +37,8 @@ bool sanitized_build();
 
 // ---- processes --------------------------------------------------------------------------------
 
-struct ProcResult {
-    std::vector<std::string> argv;
-    bool exited = false;
-    int exit_code = -1;
-    int term_signal = 0;
-    bool timed_out = false;
-    std::string out, err;
-    double seconds = 0;
-    std::string describe() const;
-};
+/// The CLI harness's result (tests/support/cli_harness.hpp): one result type for every spawner.
+using ProcResult = clitest::RunResult;
 
 /// Environment changes for a child: a value sets the variable, nullopt removes it. Every child gets
 /// HOME set to `home` and BINNACLE_DB / XDG_DATA_HOME removed before these changes apply, so nothing

@@ -43,6 +43,9 @@ std::string shorten(const std::string& s, std::size_t n = 600) {
 
 }  // namespace
 
+RunResult::RunResult(const std::vector<std::string>& argv, system::ProcessResult p)
+    : system::ProcessResult(std::move(p)), args(argv.empty() ? argv.begin() : argv.begin() + 1, argv.end()) {}
+
 std::string RunResult::describe() const {
     std::string s = "binnacle";
     for (const auto& a : args) s += " " + (a.size() > 80 ? a.substr(0, 80) + "..." : a);
@@ -59,16 +62,7 @@ RunResult run_process(const std::vector<std::string>& argv, const fs::path& cwd,
     o.input = input;
     o.cwd = cwd.string();
     o.timeout = std::chrono::seconds(timeout_seconds);
-    const system::ProcessResult p = system::run_process(argv, o);
-    RunResult r;
-    r.args.assign(argv.begin() + 1, argv.end());
-    r.exited = p.exited;
-    r.exit_code = p.exit_code;
-    r.term_signal = p.term_signal;
-    r.timed_out = p.timed_out;
-    r.out = p.out;
-    r.err = p.err;
-    return r;
+    return RunResult(argv, system::run_process(argv, o));
 }
 
 bool contains_nan_or_inf(const std::string& text) {

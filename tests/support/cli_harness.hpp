@@ -10,6 +10,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "binnacle/system/process.hpp"
+
 namespace binnacle::clitest {
 
 namespace fs = std::filesystem;
@@ -18,13 +20,14 @@ namespace fs = std::filesystem;
 const std::string& exe_path();
 fs::path examples_dir();
 
-struct RunResult {
+/// A finished run of the program: the library runner's result (exit status, signal, both streams, wall
+/// time) and the arguments it was given, for messages. Every suite's spawner returns this.
+struct RunResult : system::ProcessResult {
     std::vector<std::string> args;  ///< without the executable, for messages
-    bool exited = false;            ///< the process called exit (not killed by a signal)
-    int exit_code = -1;             ///< WEXITSTATUS when exited
-    int term_signal = 0;            ///< WTERMSIG when killed
-    bool timed_out = false;
-    std::string out, err;
+
+    RunResult() = default;
+    /// `argv` with the executable first, as it was run.
+    RunResult(const std::vector<std::string>& argv, system::ProcessResult p);
 
     /// "binnacle table --step 7 → exit 2" and both streams (truncated), for assertion messages.
     std::string describe() const;
