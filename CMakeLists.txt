@@ -108,11 +108,9 @@ foreach(t binnacle_cli_heavy binnacle_cli binnacle_cli_full)
 endforeach()
 # The command files are compiled several at a time as one translation unit (a unity build): CLI11 is
 # header-only, and its templates and inline code were generated again in every command file, the larger
-# part of the program's build time (docs/performance.md). Files whose private helpers share a name with
-# another's are compiled alone.
+# part of the program's build time (docs/performance.md). The files' private helpers therefore have
+# names of their own (a shared one lives in report.hpp).
 set_target_properties(binnacle_cli_common binnacle_cli_heavy PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 7)
-set_source_files_properties(apps/binnacle/cmd_sun.cpp apps/binnacle/cmd_correct.cpp apps/binnacle/cmd_latitude.cpp
-  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 # Only the libraries a program uses are recorded as its dependencies (binnacle needs no cairo).
 target_link_options(binnacle_cli PRIVATE -Wl,--as-needed)
 target_link_options(binnacle_cli_full PRIVATE -Wl,--as-needed)

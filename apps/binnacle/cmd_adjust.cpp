@@ -113,7 +113,10 @@ LoadedSession load_session(const AdjustCliOptions& o) {
     return s;
 }
 
-std::string deg(double v, int decimals = 1) { return format_correction(Correction::from_degrees(v), decimals); }
+/// A deviation or correction in degrees in navigators' notation ("3.5°E").
+std::string correction_text(double deg_value, int decimals = 1) {
+    return format_correction(Correction::from_degrees(deg_value), decimals);
+}
 
 std::string estimate_text(const AdjustEstimate& e) {
     const auto c = as_array(e.coefficients), s = as_array(e.std_error);
@@ -188,7 +191,7 @@ std::string step_text(const AdjustInstruction& s) {
         out += fmt::format("  {}\n", s.direction);
     } else {
         out += fmt::format("step {} · {} ({:03.0f}° magnetic) · compass {:05.1f}° · deviation {}\n", s.step,
-                           to_string(s.reading.point), s.heading_deg, s.compass_reading_deg, deg(s.reading.deviation_deg));
+                           to_string(s.reading.point), s.heading_deg, s.compass_reading_deg, correction_text(s.reading.deviation_deg));
         if (s.removal == Removal::check) {
             out += "  check only: nothing moved\n";
         } else {
@@ -196,20 +199,20 @@ std::string step_text(const AdjustInstruction& s) {
                               : s.removal == Removal::half ? "remove half"
                                                            : "remove what the estimate puts on it";
             out += fmt::format("  {}: {} ({}): bring the compass to {:05.1f}°\n", to_string(s.corrector), how,
-                               deg(s.remove_deg), s.bring_compass_to_deg);
+                               correction_text(s.remove_deg), s.bring_compass_to_deg);
             out += fmt::format("  {}\n", s.direction);
             const char* k = s.corrector == AdjustCorrector::b_magnets   ? "B"
                             : s.corrector == AdjustCorrector::c_magnets ? "C"
                                                                         : "D";
             out += fmt::format("  this moves {} by {}°; {} is left on {}\n", k, format_number(s.coefficient_change_deg, 2, true),
-                               deg(s.target_deviation_deg), to_string(s.reading.point));
+                               correction_text(s.target_deviation_deg), to_string(s.reading.point));
         }
     }
     out += "  " + estimate_text(s.after) + "\n";
     if (s.next) {
         const std::size_t k = static_cast<std::size_t>(*s.next);
         out += fmt::format("  next: {} — expect about {} ± {:.1f}° there\n", to_string(*s.next),
-                           deg(s.after.on_point_deg[k]), s.after.on_point_se_deg[k]);
+                           correction_text(s.after.on_point_deg[k]), s.after.on_point_se_deg[k]);
     } else {
         out += "  the plan is done: read any heading again for a second round, or finish (done)\n";
     }
@@ -223,10 +226,10 @@ std::string report_text(const AdjustReport& r) {
     out += "  " + estimate_text(e) + "\n";
     out += "  predicted residual deviation on the headings (magnetic):";
     for (std::size_t k = 0; k < 8; ++k)
-        out += fmt::format(" {} {}", to_string(static_cast<CardinalPoint>(k)), deg(e.on_point_deg[k]));
+        out += fmt::format(" {} {}", to_string(static_cast<CardinalPoint>(k)), correction_text(e.on_point_deg[k]));
     out += "\n";
     if (std::isfinite(e.largest_deg))
-        out += fmt::format("  largest residual: {} ± {:.1f}° near compass course {:05.1f}°\n", deg(e.largest_deg),
+        out += fmt::format("  largest residual: {} ± {:.1f}° near compass course {:05.1f}°\n", correction_text(e.largest_deg),
                            e.largest_se_deg, e.largest_at_compass_course_deg);
     out += fmt::format("  check swing needed: {}\n", r.check_swing_needed ? "yes" : "no");
     for (const auto& why : r.reasons) out += "    - " + why + "\n";
@@ -291,9 +294,9 @@ int run_simulation(const AdjustCliOptions& o) {
     emit(report_text(r.report));
     emit(fmt::format("the simulator's truth:\n  before: A {} B {} C {} D {} E {} (largest {}), J {:.2f}°/° of heel\n"
                      "  after:  A {} B {} C {} D {} E {} (largest {}), J {:.2f}°/° of heel\n",
-                     deg(before.A, 2), deg(before.B, 2), deg(before.C, 2), deg(before.D, 2), deg(before.E, 2),
-                     deg(big_before.deviation_deg), r.true_J_before, deg(after.A, 2), deg(after.B, 2), deg(after.C, 2),
-                     deg(after.D, 2), deg(after.E, 2), deg(big_after.deviation_deg), r.true_J_after));
+                     correction_text(before.A, 2), correction_text(before.B, 2), correction_text(before.C, 2), correction_text(before.D, 2), correction_text(before.E, 2),
+                     correction_text(big_before.deviation_deg), r.true_J_before, correction_text(after.A, 2), correction_text(after.B, 2), correction_text(after.C, 2),
+                     correction_text(after.D, 2), correction_text(after.E, 2), correction_text(big_after.deviation_deg), r.true_J_after));
     return exit_ok;
 }
 

@@ -64,8 +64,6 @@ double parse_target(const std::string& text, const std::string& option) {
     return with_option(option, [&] { return Correction::parse(text).radians(); });
 }
 
-std::string deg(double rad, int decimals = 2) { return format_number(rad_to_deg(rad), decimals, true) + "°"; }
-
 nlohmann::ordered_json opt(const std::optional<double>& v) {
     return v ? number_or_null(*v) : nlohmann::ordered_json(nullptr);
 }
@@ -152,7 +150,8 @@ Runner add_correct(CLI::App& app) {
     cmd->add_flag("--json", o->json, "print JSON");
     cmd->add_option("-o,--output", o->output, "write to this file (atomically) instead of standard output")->check(names_file());
     cmd->add_option("--new-correctors", o->new_correctors,
-                    "also write the new corrector state to this JSON file (the next run's --correctors)");
+                    "also write the new corrector state to this JSON file (the next run's --correctors)")
+        ->check(names_file());
     describe(*cmd,
              "  # the swing's coefficients and λ, the correctors during the swing, the binnacle\n"
              "  binnacle correct --coefficients 0.4,6.5,-4.2,3.8,0.3 --lambda 0.93 --field 18000,45000 \\\n"

@@ -16,6 +16,7 @@
 #include "binnacle/sea/latitude_study.hpp"
 #include "commands.hpp"
 #include "corrector_input.hpp"
+#include "report.hpp"
 #include "single_course_inputs.hpp"
 
 namespace binnacle::cli {
@@ -110,10 +111,6 @@ LatitudeKnownPlace parse_place(const std::string& text, const std::string& optio
         p.C_se_deg = parse_std_error(f[5], option, "SE_C");
     }
     return p;
-}
-
-std::string deg(double rad, int decimals = 2) {
-    return format_number(rad_to_deg(rad), decimals, true) + "°";
 }
 
 /// Pads to a display width (the degree sign and primes are one column, several bytes).
@@ -271,7 +268,8 @@ Runner add_latitude(CLI::App& app) {
     cmd->add_option(
         "--data-dir", o->data_dir,
         "directory holding wmm2025.wmm and wmm2025.wmm.cof (default $BINNACLE_DATA, else the shipped "
-        "data)");
+        "data)")
+        ->check(names_file());
     auto* geometry = cmd->add_option("--geometry", o->geometry,
                                      "the binnacle (examples/binnacle_geometry.json): with --correctors, the "
                                      "Flinders bar length for the advised change of c");

@@ -205,14 +205,14 @@ int emit(const Result& res, const Common& c) {
 
 // ---------------------------------------------------------------------------------------------------- sun
 
-struct SunOptions {
+struct ObserveSunOptions {
     Common c;
     std::string lat, lon, time, compass_bearing;
     double m_bearing = 0.5, m_time = 1.0, m_tilt = 0.5;
 };
 
 Runner add_observe_sun(CLI::App& parent) {
-    auto o = std::make_shared<SunOptions>();
+    auto o = std::make_shared<ObserveSunOptions>();
     CLI::App* cmd = parent.add_subcommand(
         "sun", "deviation from a compass bearing of the sun at a known UTC time (time-azimuth method, ERFA)");
     cmd->add_option("--lat", o->lat, "latitude: 54.5, 54°30'N, \"33 52 S\"")->required();

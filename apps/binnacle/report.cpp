@@ -15,6 +15,8 @@ nlohmann::ordered_json table_json(const std::vector<TableRow>& rows) {
     return a;
 }
 
+std::string deg(double rad, int decimals) { return format_number(rad_to_deg(rad), decimals, true) + "\u00b0"; }
+
 std::string largest_text(const LargestDeviation& big) {
     return fmt::format("Largest deviation {} on compass course {}: {} the {:g}\u00b0 limit.",
                        format_correction(Correction::from_degrees(big.deviation_deg), 2),
