@@ -27,7 +27,8 @@ Runner add_study(CLI::App& app) {
     sc->add_option("--seed", o->study.seed, "random seed (default 1)");
     sc->add_option("--step", o->study.step_deg, "course step, degrees (default 5)")->check(finite_range(1.0, 90.0));
     sc->add_option("--update", o->update,
-                   "replace the part between <!-- study:begin --> and <!-- study:end --> of this Markdown file");
+                   "replace the part between <!-- study:begin --> and <!-- study:end --> of this Markdown file")
+        ->check(names_file());
     sc->add_option("-o,--output", o->output, "write to this file (atomically) instead of standard output")->check(names_file());
     describe(*sc,
              "  binnacle study single-course                          # print the study\n"

@@ -2,6 +2,8 @@
 // (Analysis contracts: test_cli_analyze.cpp; table and convert: test_cli_table.cpp; hostile input:
 // test_cli_hostile.cpp.)
 #include <algorithm>
+#include <regex>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -50,6 +52,37 @@ TEST_F(Cli, EverySubcommandHasHelpWithExamples) {
         EXPECT_NE(r.out.find("binnacle " + sub), std::string::npos) << "examples should show the subcommand\n"
                                                                      << r.describe();
     }
+}
+
+/// Options whose description speaks of a file or directory without taking a path: each with the reason.
+const std::vector<std::pair<std::string, std::string>> kNotPaths = {
+    {"simulate --seed", "a number (the voyage file's \"seed\" is only its default)"},
+    {"simulate --timestamps", "a time-stamp format for each line of the log written"},
+};
+
+TEST_F(Cli, EveryOptionThatTakesAPathSaysSoToTheOptionTable) {
+    // The workbench refuses the options the table marks as naming a file (names_file), so a path option
+    // without the mark would let a web request read or write a file. Every value option whose
+    // description speaks of a file or directory must carry it, or be listed above with the reason.
+    const RunResult r = bn({"options", "--json"});
+    ASSERT_EQ(r.exit_code, 0) << r.describe();
+    const nlohmann::json table = nlohmann::json::parse(r.out);
+    const std::regex path_words(R"(\b(file|files|directory|folder|path)\b)", std::regex::icase);
+    int marked = 0;
+    for (const auto& c : table)
+        for (const auto& o : c.at("options")) {
+            if (o.at("flag").get<bool>() || o.at("positional").get<bool>()) continue;
+            const std::string name = c.at("command").get<std::string>() + " " + o.at("name").get<std::string>();
+            if (o.at("names_file").get<bool>()) {
+                ++marked;
+                continue;
+            }
+            if (!std::regex_search(o.at("description").get<std::string>(), path_words)) continue;
+            const bool excused = std::any_of(kNotPaths.begin(), kNotPaths.end(), [&](const auto& e) { return e.first == name; });
+            EXPECT_TRUE(excused) << name << " speaks of a file but is not marked ->check(names_file()): "
+                                 << o.at("description").get<std::string>();
+        }
+    EXPECT_GE(marked, 40) << "the table should mark the many --output, --db, --data-dir, … options";
 }
 
 TEST_F(Cli, TopLevelHelpListsSubcommands) {
