@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <string>
 
 #include <fmt/format.h>
 
@@ -16,6 +18,44 @@
 namespace binnacle {
 
 using namespace monitor_detail;
+
+namespace {
+
+/// What one alarm looks at (degrees): its limit, the value held against it with its standard error, and
+/// for the curve's alarms the compass course where the value is largest.
+struct AlarmReading {
+    double limit_deg = 0, value_deg = 0, se_deg = 0;
+    std::optional<double> course_deg;
+};
+
+/// A curve alarm's reading: the scan's largest value over the compass courses (radians in, degrees out).
+AlarmReading on_curve(const ScanItem& i, double limit_deg) {
+    return {limit_deg, rad_to_deg(i.value), rad_to_deg(i.se), rad_to_deg(i.course)};
+}
+
+/// A coefficient's move from the table's (radians in, degrees out), its standard error from the solution's
+/// covariance element (i, i).
+AlarmReading moved(const Solved& s, double estimate, double table, Eigen::Index i, double limit_deg) {
+    return {limit_deg, rad_to_deg(std::abs(estimate - table)), rad_to_deg(std::sqrt(s.cov(i, i))), std::nullopt};
+}
+
+std::string alarm_message(AlarmKind kind, const AlarmReading& r) {
+    const std::string against = fmt::format("(limit {:.2f}°, SE {:.2f}°)", r.limit_deg, r.se_deg);
+    switch (kind) {
+        case AlarmKind::deviation_drift:
+            return fmt::format("the deviation differs from the table's by {:.2f}° on compass course {:05.1f}° {}",
+                               r.value_deg, r.course_deg.value_or(0), against);
+        case AlarmKind::deviation_limit:
+            return fmt::format("the deviation reaches {:.2f}° on compass course {:05.1f}° {}", r.value_deg,
+                               r.course_deg.value_or(0), against);
+        case AlarmKind::b_moved: return fmt::format("B moved by {:.2f}° from the table's {}", r.value_deg, against);
+        case AlarmKind::c_moved: return fmt::format("C moved by {:.2f}° from the table's {}", r.value_deg, against);
+        case AlarmKind::ade_moved: return fmt::format("A, D or E moved by {:.2f}° from the table's {}", r.value_deg, against);
+    }
+    return {};
+}
+
+}  // namespace
 
 void DeviationMonitor::evaluate_alarms(double t) {
     if (counts_.observations < static_cast<std::uint64_t>(std::max(options_.min_observations, 0))) return;
@@ -31,51 +71,39 @@ void DeviationMonitor::evaluate_alarms(double t) {
     const std::size_t iB = full_mode ? 1 : 0, iC = full_mode ? 2 : 1;
 
     for (Alarm& a : alarms_) {
-        double value = 0, se = 0;
-        std::optional<double> course;
+        AlarmReading r;
         switch (a.kind) {
-            case AlarmKind::deviation_drift:
-                a.limit_deg = o.drift_limit_deg;
-                value = rad_to_deg(scan.drift.value);
-                se = rad_to_deg(scan.drift.se);
-                course = rad_to_deg(scan.drift.course);
-                break;
-            case AlarmKind::deviation_limit:
-                a.limit_deg = o.deviation_limit_deg;
-                value = rad_to_deg(scan.dev.value);
-                se = rad_to_deg(scan.dev.se);
-                course = rad_to_deg(scan.dev.course);
-                break;
+            case AlarmKind::deviation_drift: r = on_curve(scan.drift, o.drift_limit_deg); break;
+            case AlarmKind::deviation_limit: r = on_curve(scan.dev, o.deviation_limit_deg); break;
             case AlarmKind::b_moved:
-                a.limit_deg = o.coefficient_limit_deg;
-                value = rad_to_deg(std::abs(s.c.B - table_.coefficients.B));
-                se = rad_to_deg(std::sqrt(s.cov(static_cast<Eigen::Index>(iB), static_cast<Eigen::Index>(iB))));
+                r = moved(s, s.c.B, table_.coefficients.B, static_cast<Eigen::Index>(iB), o.coefficient_limit_deg);
                 break;
             case AlarmKind::c_moved:
-                a.limit_deg = o.coefficient_limit_deg;
-                value = rad_to_deg(std::abs(s.c.C - table_.coefficients.C));
-                se = rad_to_deg(std::sqrt(s.cov(static_cast<Eigen::Index>(iC), static_cast<Eigen::Index>(iC))));
+                r = moved(s, s.c.C, table_.coefficients.C, static_cast<Eigen::Index>(iC), o.coefficient_limit_deg);
                 break;
             case AlarmKind::ade_moved:
-                a.limit_deg = o.coefficient_limit_deg;
+                // A, D, E are estimated only in full mode; the one nearest to (or furthest past) its limit
+                // in standard errors speaks for the three.
+                r.limit_deg = o.coefficient_limit_deg;
                 if (full_mode) {
-                    const std::array<double, 3> est = {full.c.A, full.c.D, full.c.E};
-                    const std::array<double, 3> tab = {table_.coefficients.A, table_.coefficients.D, table_.coefficients.E};
-                    const std::array<Eigen::Index, 3> idx = {0, 3, 4};
+                    const AlarmReading each[] = {
+                        moved(full, full.c.A, table_.coefficients.A, 0, o.coefficient_limit_deg),
+                        moved(full, full.c.D, table_.coefficients.D, 3, o.coefficient_limit_deg),
+                        moved(full, full.c.E, table_.coefficients.E, 4, o.coefficient_limit_deg)};
                     double best = -std::numeric_limits<double>::infinity();
-                    for (std::size_t i = 0; i < 3; ++i) {
-                        const double v = rad_to_deg(std::abs(est[i] - tab[i]));
-                        const double e = rad_to_deg(std::sqrt(full.cov(idx[i], idx[i])));
-                        const double score = e > 0 ? (v - a.limit_deg) / e : v - a.limit_deg;
+                    for (const AlarmReading& e : each) {
+                        const double score = e.se_deg > 0 ? (e.value_deg - e.limit_deg) / e.se_deg : e.value_deg - e.limit_deg;
                         if (score > best) {
                             best = score;
-                            value = v;
-                            se = e;
+                            r = e;
                         }
                     }
                 }
                 break;
         }
+        const double value = r.value_deg, se = r.se_deg;
+        const std::optional<double> course = r.course_deg;
+        a.limit_deg = r.limit_deg;
         a.value_deg = value;
         a.std_error_deg = se;
         a.sigmas = se > 0 ? (value - a.limit_deg) / se : (value > a.limit_deg ? std::numeric_limits<double>::infinity() : 0.0);
@@ -88,27 +116,7 @@ void DeviationMonitor::evaluate_alarms(double t) {
             a.active = false;
             events_.push_back({t, a.kind, false, value, se, course});
         }
-        switch (a.kind) {
-            case AlarmKind::deviation_drift:
-                a.message = fmt::format("the deviation differs from the table's by {:.2f}° on compass course {:05.1f}° "
-                                        "(limit {:.2f}°, SE {:.2f}°)",
-                                        value, course.value_or(0), a.limit_deg, se);
-                break;
-            case AlarmKind::deviation_limit:
-                a.message = fmt::format("the deviation reaches {:.2f}° on compass course {:05.1f}° (limit {:.2f}°, SE {:.2f}°)",
-                                        value, course.value_or(0), a.limit_deg, se);
-                break;
-            case AlarmKind::b_moved:
-                a.message = fmt::format("B moved by {:.2f}° from the table's (limit {:.2f}°, SE {:.2f}°)", value, a.limit_deg, se);
-                break;
-            case AlarmKind::c_moved:
-                a.message = fmt::format("C moved by {:.2f}° from the table's (limit {:.2f}°, SE {:.2f}°)", value, a.limit_deg, se);
-                break;
-            case AlarmKind::ade_moved:
-                a.message = fmt::format("A, D or E moved by {:.2f}° from the table's (limit {:.2f}°, SE {:.2f}°)", value,
-                                        a.limit_deg, se);
-                break;
-        }
+        a.message = alarm_message(a.kind, r);
     }
 }
 
