@@ -26,7 +26,8 @@ function(binnacle_test_suite name)
   target_precompile_headers(${name} REUSE_FROM binnacle_test_support)
   # A suite's files are compiled six at a time as one translation unit (CMake's unity build): each test
   # file re-instantiates GoogleTest's and the library's templates, which was most of its compile time.
-  # A file whose file-local names collide with another's is renamed, not skipped (tests/README.md).
+  # File-local names must not collide within a suite: a helper two files need is written once
+  # (tests/support/reference_formulas.hpp), a file's own fixtures may sit in a namespace named after the file.
   set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
   # Every suite may run the CLI (the harness's exe_path()): build it first.
   add_dependencies(${name} binnacle_cli)
