@@ -259,6 +259,8 @@ int run_nmea(NmeaCliOptions& o) {
     so.stop = &stop_requested;
     so.duration_s = o.duration_s;
     so.idle_timeout_s = o.idle_timeout_s;
+    // A live feed's corrected heading goes out as soon as its line is in, not when a buffer fills.
+    if (sink && sink->to_stdout()) so.on_wait = [] { std::cout << std::flush; };
     nmea::SourceStats sstats;
     nmea::ParseStats pstats;
     nmea::LogClock clock;
@@ -435,8 +437,8 @@ Runner add_nmea(CLI::App& app) {
     cmd->add_option("--observations", o->observations, "write every steady observation to FILE as JSON Lines")->check(names_file());
     cmd->add_option("--report-every", o->report_every_s, "also print the report every N seconds of feed time")
         ->check(finite_range(0, 1e7));
-    cmd->add_option("--duration", o->duration_s, "streams: stop after N seconds")->check(finite_range(0, 1e9));
-    cmd->add_option("--idle-timeout", o->idle_timeout_s, "streams: stop after N seconds without a line")->check(finite_range(0, 1e9));
+    cmd->add_option("--duration", o->duration_s, "streams (UDP, TCP, a pipe on standard input): stop after N seconds")->check(finite_range(0, 1e9));
+    cmd->add_option("--idle-timeout", o->idle_timeout_s, "streams (UDP, TCP, a pipe on standard input): stop after N seconds without input")->check(finite_range(0, 1e9));
     cmd->add_flag("--json", o->json, "the report as JSON");
     describe(*cmd,
              "  binnacle nmea voyage.nmea.gz --coefficients 0.3,1.0,-1.1,1.3,0.4 --lambda 0.92\n"
@@ -444,6 +446,7 @@ Runner add_nmea(CLI::App& app) {
              "  binnacle nmea udp://:10110 --vessel 9074729 --output udp://192.168.1.255:10111 --report-every 600\n"
              "  binnacle simulate --nmea examples/voyage.json | binnacle nmea - --coefficients 0.3,1.0,-1.1,1.3,0.4 "
              "--lambda 0.92 --json\n"
+             "  nc 192.168.1.10 10110 | binnacle nmea - --vessel 9074729 --output - --idle-timeout 30   # each line as it comes\n"
              "Stop a stream with Ctrl-C: the report follows. Malformed lines are counted, never fatal.");
     return [o] { return run_nmea(*o); };
 }

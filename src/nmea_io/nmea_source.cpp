@@ -11,6 +11,7 @@
 #include <netinet/in.h>
 #include <poll.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
 #include <sys/types.h>
 #include <thread>
 #include <unistd.h>
@@ -93,13 +94,10 @@ private:
 
 bool stopped(const SourceOptions& o) { return o.stop && o.stop->load(std::memory_order_relaxed); }
 
-/// A file or standard input, plain or gzip (zlib reads a file that is not gzip as it is).
-void read_file(const SourceSpec& s, const SourceOptions& o, SourceStats& stats,
-               const std::function<bool(const RawLine&)>& on_line) {
-    const bool is_stdin = s.kind == SourceSpec::Kind::standard_input;
-    const std::string name = is_stdin ? "standard input" : s.path;
-    int fd = is_stdin ? ::dup(0) : ::open(s.path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) throw InputError(fmt::format("cannot open: {}", std::strerror(errno)), name);
+/// A regular file (or standard input redirected from one), plain or gzip (zlib reads a file that is not
+/// gzip as it is), in big blocks: the whole file is there, nothing to wait for.
+void read_blocks(int fd, const std::string& name, const SourceOptions& o, SourceStats& stats,
+                 const std::function<bool(const RawLine&)>& on_line) {
     gzFile gz = ::gzdopen(fd, "rb");
     if (!gz) {
         ::close(fd);
@@ -132,24 +130,56 @@ void read_file(const SourceSpec& s, const SourceOptions& o, SourceStats& stats,
     if (rc != Z_OK && go_on) throw InputError("a corrupt or truncated gzip stream", name);
 }
 
-/// Waits up to 0.2 s for the descriptor to be readable; false on timeout.
-bool wait_readable(int fd) {
-    pollfd p{fd, POLLIN, 0};
-    for (;;) {
-        const int r = ::poll(&p, 1, 200);
-        if (r < 0 && errno == EINTR) return false;
-        return r > 0;
+/// A gzip stream decompressed as its bytes arrive (zlib's inflate, gzip framing; members one after
+/// another are read as one stream, as gzread does, and bytes after the last member that are not another
+/// member are ignored, as gzread ignores them).
+class GzipStream {
+public:
+    explicit GzipStream(const std::string& name) : name_(name) {
+        if (::inflateInit2(&z_, 16 + MAX_WBITS) != Z_OK) throw InputError("cannot read (out of memory)", name);
     }
-}
+    GzipStream(const GzipStream&) = delete;
+    GzipStream& operator=(const GzipStream&) = delete;
+    ~GzipStream() { ::inflateEnd(&z_); }
 
-struct Fd {
-    int fd = -1;
-    explicit Fd(int f) : fd(f) {}
-    Fd(const Fd&) = delete;
-    Fd& operator=(const Fd&) = delete;
-    ~Fd() {
-        if (fd >= 0) ::close(fd);
+    /// Inflates the bytes, handing each decompressed piece to `out`; false when `out` asked to stop.
+    template <typename Out>
+    bool feed(const char* data, std::size_t n, Out&& out) {
+        z_.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data));
+        z_.avail_in = static_cast<uInt>(n);
+        while (z_.avail_in > 0 && !trailing_) {
+            if (ended_) {
+                // Another member only when it starts with the gzip magic; anything else is trailing garbage.
+                if (z_.avail_in >= 2 && (z_.next_in[0] != 0x1f || z_.next_in[1] != 0x8b)) {
+                    trailing_ = true;
+                    break;
+                }
+                ::inflateReset(&z_);
+                ended_ = false;
+            }
+            z_.next_out = reinterpret_cast<Bytef*>(buf_);
+            z_.avail_out = sizeof buf_;
+            const int rc = ::inflate(&z_, Z_NO_FLUSH);
+            if (rc != Z_OK && rc != Z_STREAM_END && rc != Z_BUF_ERROR)
+                throw InputError(fmt::format("cannot read: a corrupt gzip stream ({})", z_.msg ? z_.msg : "bad data"), name_);
+            const std::size_t got = sizeof buf_ - z_.avail_out;
+            if (rc == Z_STREAM_END) ended_ = true;
+            if (got > 0 && !out(buf_, got)) return false;
+            if (rc == Z_BUF_ERROR && got == 0) break;
+        }
+        return true;
     }
+
+    /// At the end of the input: a member begun and not finished is a truncated stream.
+    void finish() const {
+        if (!ended_ && !trailing_) throw InputError("a corrupt or truncated gzip stream", name_);
+    }
+
+private:
+    std::string name_;
+    z_stream z_{};
+    char buf_[1u << 16];
+    bool ended_ = false, trailing_ = false;
 };
 
 /// The deadline checks shared by the streams: true when the stream should end now.
@@ -163,6 +193,117 @@ struct Deadlines {
         if (o.duration_s > 0 && now - start >= o.duration_s) return true;
         if (o.idle_timeout_s > 0 && now - last_line >= o.idle_timeout_s) return true;
         return false;
+    }
+};
+
+/// Whether the descriptor has something to read now (or its end): poll() without waiting.
+bool readable_now(int fd) {
+    pollfd p{fd, POLLIN, 0};
+    return ::poll(&p, 1, 0) > 0;
+}
+
+/// Waits up to 0.2 s for the descriptor to be readable; false on timeout.
+bool wait_readable(int fd) {
+    pollfd p{fd, POLLIN, 0};
+    for (;;) {
+        const int r = ::poll(&p, 1, 200);
+        if (r < 0 && errno == EINTR) return false;
+        return r > 0;
+    }
+}
+
+/// Before a stream waits for more input: tells the caller (SourceOptions::on_wait) that every line that
+/// came so far has been handed over, once per wait.
+struct WaitNotice {
+    const SourceOptions& o;
+    bool pending = false;  ///< bytes came since the last notice
+    void before_wait() {
+        if (pending && o.on_wait) o.on_wait();
+        pending = false;
+    }
+};
+
+/// A pipe, FIFO, terminal or socket (standard input as `nc HOST 10110 | binnacle nmea -` gives it): read
+/// what is there as soon as it is there (poll, then read), each complete line handed over at once; gzip
+/// recognised by its first two bytes and decompressed as it comes. The stream deadlines apply (idle
+/// timeout, duration, the stop flag); its end is the writer closing it. The lines carry no receive time:
+/// a pipe may as well carry a log replayed at full speed, whose own time stamps or GNSS clock time it.
+void read_live(int fd_in, const std::string& name, const SourceOptions& o, SourceStats& stats,
+               const std::function<bool(const RawLine&)>& on_line) {
+    struct Closer {
+        int fd;
+        ~Closer() { ::close(fd); }
+    } closer{fd_in};
+    const int fd = fd_in;
+    Deadlines d{o};
+    WaitNotice notice{o};
+    LineSplitter split(o.max_line_bytes, stats);
+    std::vector<char> chunk(1u << 16);
+    std::string head;  // the first bytes, until two tell whether it is gzip
+    std::optional<GzipStream> gz;
+    bool decided = false;
+    auto to_lines = [&](const char* p, std::size_t n) { return split.feed(p, n, std::nullopt, on_line); };
+    auto deliver = [&](const char* p, std::size_t n) {
+        if (!gz) return to_lines(p, n);
+        return gz->feed(p, n, to_lines);
+    };
+    for (;;) {
+        if (d.over()) break;
+        if (!readable_now(fd)) {
+            notice.before_wait();
+            if (!wait_readable(fd)) continue;
+        }
+        const ssize_t n = ::read(fd, chunk.data(), chunk.size());
+        if (n < 0) {
+            if (errno == EINTR || errno == EAGAIN || errno == EWOULDBLOCK) continue;
+            throw InputError(fmt::format("cannot read: {}", std::strerror(errno)), name);
+        }
+        if (n == 0) break;
+        d.last_line = monotonic_s();
+        notice.pending = true;
+        const char* p = chunk.data();
+        std::size_t len = static_cast<std::size_t>(n);
+        if (!decided) {
+            head.append(p, len);
+            if (head.size() < 2) continue;
+            decided = true;
+            if (static_cast<unsigned char>(head[0]) == 0x1f && static_cast<unsigned char>(head[1]) == 0x8b) {
+                gz.emplace(name);
+                stats.gzip = true;
+            }
+            p = head.data();
+            len = head.size();
+        }
+        // LineSplitter counts the bytes it is fed: for gzip, the decompressed ones, as gzread gives them.
+        if (!deliver(p, len)) return;
+        if (!head.empty()) head.clear(), head.shrink_to_fit();
+    }
+    if (!decided && !head.empty() && !to_lines(head.data(), head.size())) return;
+    if (gz) gz->finish();
+    split.finish(std::nullopt, on_line);
+}
+
+/// A file or standard input: a regular file in big blocks, anything else (a pipe, a FIFO, a terminal, a
+/// socket) as a live stream, each line as it comes.
+void read_file(const SourceSpec& s, const SourceOptions& o, SourceStats& stats,
+               const std::function<bool(const RawLine&)>& on_line) {
+    const bool is_stdin = s.kind == SourceSpec::Kind::standard_input;
+    const std::string name = is_stdin ? "standard input" : s.path;
+    int fd = is_stdin ? ::fcntl(0, F_DUPFD_CLOEXEC, 0) : ::open(s.path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) throw InputError(fmt::format("cannot open: {}", std::strerror(errno)), name);
+    struct stat st{};
+    const bool live = ::fstat(fd, &st) == 0 && (S_ISFIFO(st.st_mode) || S_ISSOCK(st.st_mode) || S_ISCHR(st.st_mode));
+    if (live) read_live(fd, name, o, stats, on_line);
+    else read_blocks(fd, name, o, stats, on_line);
+}
+
+struct Fd {
+    int fd = -1;
+    explicit Fd(int f) : fd(f) {}
+    Fd(const Fd&) = delete;
+    Fd& operator=(const Fd&) = delete;
+    ~Fd() {
+        if (fd >= 0) ::close(fd);
     }
 };
 
@@ -184,9 +325,13 @@ void read_udp(const SourceSpec& s, const SourceOptions& o, SourceStats& stats,
         throw InputError(fmt::format("cannot listen on UDP port {}: {}", s.port, std::strerror(errno)), name);
     std::vector<char> datagram(65536);
     Deadlines d{o};
+    WaitNotice notice{o};
     LineSplitter split(o.max_line_bytes, stats);
     while (!d.over()) {
-        if (!wait_readable(sock.fd)) continue;
+        if (!readable_now(sock.fd)) {
+            notice.before_wait();
+            if (!wait_readable(sock.fd)) continue;
+        }
         const ssize_t n = ::recv(sock.fd, datagram.data(), datagram.size(), MSG_DONTWAIT);
         if (n < 0) {
             if (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR) continue;
@@ -194,6 +339,7 @@ void read_udp(const SourceSpec& s, const SourceOptions& o, SourceStats& stats,
         }
         ++stats.datagrams;
         d.last_line = monotonic_s();
+        notice.pending = true;
         const double now = wall_clock_s();
         // Each datagram ends its last line: a sender that omits the final CR LF loses nothing.
         if (!split.feed(datagram.data(), static_cast<std::size_t>(n), now, on_line)) return;
@@ -230,6 +376,7 @@ void read_tcp(const SourceSpec& s, const SourceOptions& o, SourceStats& stats,
               const std::function<bool(const RawLine&)>& on_line) {
     const std::string name = to_string(s);
     Deadlines d{o};
+    WaitNotice notice{o};
     std::vector<char> chunk(1u << 16);
     while (!d.over()) {
         std::string why;
@@ -244,7 +391,10 @@ void read_tcp(const SourceSpec& s, const SourceOptions& o, SourceStats& stats,
         LineSplitter split(o.max_line_bytes, stats);
         for (;;) {
             if (d.over()) return;
-            if (!wait_readable(sock.fd)) continue;
+            if (!readable_now(sock.fd)) {
+                notice.before_wait();
+                if (!wait_readable(sock.fd)) continue;
+            }
             const ssize_t n = ::recv(sock.fd, chunk.data(), chunk.size(), MSG_DONTWAIT);
             if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR)) continue;
             if (n <= 0) {
@@ -253,6 +403,7 @@ void read_tcp(const SourceSpec& s, const SourceOptions& o, SourceStats& stats,
                 break;
             }
             d.last_line = monotonic_s();
+            notice.pending = true;
             if (!split.feed(chunk.data(), static_cast<std::size_t>(n), wall_clock_s(), on_line)) return;
         }
         if (!o.reconnect) return;

@@ -71,7 +71,7 @@ ssize_t write_no_sigpipe(int fd, const char* data, std::size_t size) {
 }  // namespace
 
 ChildProcess::ChildProcess(const std::vector<std::string>& argv, const ProcessOptions& options)
-    : input_(options.input), timeout_(options.timeout), max_out_(options.max_stdout), max_err_(options.max_stderr) {
+    : input_(options.input), keep_open_(options.input && options.keep_input_open), timeout_(options.timeout), max_out_(options.max_stdout), max_err_(options.max_stderr) {
     if (argv.empty()) throw std::runtime_error("run_process: no program");
     const bool on_terminal = !options.terminal.empty();
     int in[2] = {-1, -1}, out[2] = {-1, -1}, err[2] = {-1, -1};
@@ -133,7 +133,19 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, const ProcessOp
     in_fd_ = in[1], out_fd_ = out[0], err_fd_ = err[0];
     for (int fd : {in_fd_, out_fd_, err_fd_})
         if (fd >= 0) ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) | O_NONBLOCK);
-    if (input_ && input_->empty()) close_fd(in_fd_);
+    if (input_ && input_->empty() && !keep_open_) close_fd(in_fd_);
+}
+
+void ChildProcess::write_input(const std::string& text) {
+    if (!keep_open_ || in_fd_ < 0) throw std::logic_error("write_input: the child's standard input is not kept open");
+    input_->erase(0, written_);
+    written_ = 0;
+    input_->append(text);
+}
+
+void ChildProcess::close_input() {
+    keep_open_ = false;
+    if (input_ && written_ >= input_->size()) close_fd(in_fd_);
 }
 
 ChildProcess::~ChildProcess() {
@@ -169,7 +181,7 @@ bool ChildProcess::pump(std::chrono::milliseconds wait) {
     pollfd p[3];
     nfds_t n = 0;
     int idx_in = -1, idx_out = -1, idx_err = -1;
-    if (in_fd_ >= 0) idx_in = static_cast<int>(n), p[n++] = {in_fd_, POLLOUT, 0};
+    if (in_fd_ >= 0 && written_ < input_->size()) idx_in = static_cast<int>(n), p[n++] = {in_fd_, POLLOUT, 0};
     if (out_fd_ >= 0) idx_out = static_cast<int>(n), p[n++] = {out_fd_, POLLIN, 0};
     if (err_fd_ >= 0) idx_err = static_cast<int>(n), p[n++] = {err_fd_, POLLIN, 0};
     const int ready = ::poll(p, n, static_cast<int>(std::max<long long>(0, wait.count())));
@@ -177,8 +189,11 @@ bool ChildProcess::pump(std::chrono::milliseconds wait) {
     if (idx_in >= 0 && (p[idx_in].revents & (POLLOUT | POLLERR | POLLHUP))) {
         const ssize_t w = write_no_sigpipe(in_fd_, input_->data() + written_, input_->size() - written_);
         if (w > 0) written_ += static_cast<std::size_t>(w);
-        if (w < 0 && errno != EAGAIN && errno != EINTR) written_ = input_->size();  // the child closed its stdin
-        if (written_ >= input_->size()) close_fd(in_fd_);
+        if (w < 0 && errno != EAGAIN && errno != EINTR) {
+            written_ = input_->size();  // the child closed its stdin
+            keep_open_ = false;
+        }
+        if (written_ >= input_->size() && !keep_open_) close_fd(in_fd_);
     }
     char buf[65536];
     auto drain = [&](int idx, int& fd, std::string& sink, std::size_t max) {

@@ -3,7 +3,8 @@
 // each line (docs/nmea.md, "Sources").
 //
 // A source delivers raw lines, one at a time, with the time the line was received (wall clock, seconds
-// since the Unix epoch, for streams; absent for files). The time a line *carries* is read separately by
+// since the Unix epoch, for UDP and TCP; absent for files and standard input, which may be a log replayed
+// at full speed). The time a line *carries* is read separately by
 // split_timestamp: the common log prefixes are
 //     2026-06-01T12:00:00.100Z $HCHDG,…        ISO 8601 (T or space, Z or ±hh:mm, optional fraction),
 //                                               then a space, tab, comma or semicolon
@@ -13,6 +14,11 @@
 //     2026-06-01T12:00:00.100Z,NMEA0183,,"$HCHDG,…"   OpenCPN's VDR plugin CSV (header
 //                                               "timestamp,type,id,message", the message quoted)
 // and a plain line starts with '$' or '!'.
+//
+// A regular file (or standard input redirected from one) is read in big blocks. Anything else — standard
+// input from a pipe (`nc HOST 10110 | binnacle nmea -`), a FIFO, a terminal — is a live stream like UDP
+// and TCP: each complete line is handed over as soon as it has arrived (poll, then read what is there),
+// and the stream deadlines (idle timeout, duration, the stop flag) apply to it.
 //
 // Nothing here is fatal for a bad line: a line longer than the limit is cut off at the limit, counted and
 // skipped to its end; bytes that are not lines (binary noise) reach the parser, which counts them. A
@@ -52,12 +58,18 @@ struct SourceOptions {
     std::size_t max_line_bytes = 1024;  ///< longer lines are counted as too_long and skipped (NMEA: 82)
     bool reconnect = true;              ///< tcp: connect again after the server closes or fails
     double reconnect_delay_s = 1.0;     ///< tcp: the wait between attempts, s
-    /// Streams end after this much wall-clock time without a line (0: never), s; files end at their end.
+    /// Streams end after this much wall-clock time without any input (0: never), s; regular files end at
+    /// their end.
     double idle_timeout_s = 0;
     /// Streams end after this long in all (0: never), s.
     double duration_s = 0;
     /// Set by a signal handler (or another thread) to stop a stream cleanly; checked at least every 0.2 s.
     const std::atomic<bool>* stop = nullptr;
+    /// Streams: called when every line that has come so far has been handed over and the source is about
+    /// to wait for more (once per wait, only after something came): a caller that buffers its output
+    /// flushes it here, so that a live feed's answer goes out at once and a fast one is not flushed line
+    /// by line. Never called for a regular file.
+    std::function<void()> on_wait;
 };
 
 struct SourceStats {
@@ -71,14 +83,15 @@ struct SourceStats {
 };
 
 /// One line as received: the text without its CR LF (a view valid during the callback only) and, for
-/// streams, the wall-clock time it was read (seconds since the Unix epoch).
+/// UDP and TCP, the wall-clock time it was read (seconds since the Unix epoch).
 struct RawLine {
     std::string_view text;
     std::optional<double> received_s;
 };
 
-/// Reads the source to its end (a file, standard input at EOF) or until stopped (streams: stop flag,
-/// idle_timeout_s, duration_s, or the callback returning false), calling `on_line` for every line.
+/// Reads the source to its end (a file, standard input at EOF) or until stopped (streams — UDP, TCP and a
+/// pipe, FIFO or terminal, also on standard input: stop flag, idle_timeout_s, duration_s; any source: the
+/// callback returning false), calling `on_line` for every line.
 /// Throws InputError (naming the source) when a file cannot be opened or is not readable, a gzip stream is
 /// corrupt, or a UDP port cannot be bound; a TCP server that cannot be reached is an InputError only
 /// when reconnect is off (otherwise retried until stopped). Returns normally at the end.

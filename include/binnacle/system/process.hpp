@@ -19,8 +19,12 @@
 namespace binnacle::system {
 
 struct ProcessOptions {
-    /// Written to the child's standard input, which is then closed; nullopt: standard input is /dev/null.
+    /// Written to the child's standard input, which is then closed (unless keep_input_open); nullopt:
+    /// standard input is /dev/null.
     std::optional<std::string> input;
+    /// With `input`: standard input stays open after it has been written; ChildProcess::write_input()
+    /// adds more, close_input() ends it (a writer that feeds the child line by line, with pauses).
+    bool keep_input_open = false;
     /// The child's working directory; empty: the caller's.
     std::string cwd;
     /// The child's whole environment, "NAME=value" each; nullopt: the caller's.
@@ -60,6 +64,10 @@ public:
     /// Feeds standard input and reads what output is there, waiting at most `wait` for something to happen.
     /// Returns false once both output streams have ended (or none is captured).
     bool pump(std::chrono::milliseconds wait);
+    /// With keep_input_open: appends to what is written to the child's standard input (by pump()).
+    void write_input(const std::string& text);
+    /// With keep_input_open: closes the child's standard input once everything given is written.
+    void close_input();
     /// The output read so far.
     const std::string& out() const { return result_.out; }
     const std::string& err() const { return result_.err; }
@@ -81,6 +89,7 @@ private:
     int in_fd_ = -1, out_fd_ = -1, err_fd_ = -1;
     std::optional<std::string> input_;
     std::size_t written_ = 0;
+    bool keep_open_ = false;  ///< standard input stays open when all of input_ is written
     std::chrono::milliseconds timeout_;
     std::size_t max_out_, max_err_;
     std::chrono::steady_clock::time_point start_;
