@@ -1,13 +1,14 @@
 // `binnacle nmea` end to end (docs/monitor.md, "The command"): a simulated voyage (binnacle simulate
 // --nmea, the Poisson simulator in the WMM field) read back by the monitor, which must recover the ship's
 // B and C (the referee is the simulator's truth CSV, not the monitor), raise the alarm when a corrector
-// slips mid-voyage, and send out HDG whose deviation is the simulator's; gzip and UDP sources; hostile
-// logs and options.
+// slips mid-voyage, and send out HDG whose deviation is the simulator's; gzip and UDP sources; a live feed
+// piped in by a slow writer, answered line by line and ended by --idle-timeout; hostile logs and options.
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -25,6 +26,7 @@
 #include <zlib.h>
 
 #include "binnacle/nmea/nmea.hpp"
+#include "binnacle/system/process.hpp"
 #include "cli_harness.hpp"
 #include "test_scale.hpp"
 
@@ -406,6 +408,66 @@ TEST_F(NmeaCli, UdpLiveFeedUntilTheDuration) {
     EXPECT_GE(j.at("feed").at("parsed").at("HDT").get<int>(), 15) << "loopback may drop a few";
     EXPECT_GE(j.at("feed").at("datagrams").get<int>(), 15);
     EXPECT_EQ(j.at("feed").at("too_long"), 1);
+}
+
+/// "$" + body + "*hh" + CR LF, the checksum the XOR of the body's bytes (NMEA 0183), worked out here.
+std::string framed(const std::string& body) {
+    unsigned x = 0;
+    for (const char c : body) x ^= static_cast<unsigned char>(c);
+    return fmt::format("${}*{:02X}\r\n", body, x);
+}
+
+TEST_F(NmeaCli, APipedLiveFeedIsAnsweredLineByLineAndEndsWhenIdle) {
+    // A slow writer on binnacle's standard input (a pipe, as `nc HOST 10110 | binnacle nmea -` gives it):
+    // an RMC for the clock, then one HDG every 0.3 s, each with its own heading. With an ideal table
+    // (deviation 0) and the HDG's own variation, each must come back as $HCHDG,<heading>,0.0,E,12.6,W
+    // within 50 ms. Read in 128 KiB blocks, nothing would come back before the end of the input; and
+    // --idle-timeout must end the program 0.5 s after the last line although standard input stays open.
+    system::ProcessOptions po;
+    po.input = framed("GPRMC,120000.00,A,5430.000,N,01840.000,E,12.0,45.0,010626,,,A");
+    po.keep_input_open = true;
+    po.cwd = dir().string();
+    system::ChildProcess child({exe_path(), "nmea", "-", "--coefficients", "0,0,0,0,0", "--lambda", "1", "--variation",
+                                "hdg", "--output", "-", "--idle-timeout", "0.5"},
+                               po);
+    using clock = std::chrono::steady_clock;
+    auto pump_for = [&](double seconds, const std::string& until) {
+        const auto end = clock::now() + std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(seconds));
+        while (clock::now() < end) {
+            if (!until.empty() && child.out().find(until) != std::string::npos) return true;
+            child.pump(std::chrono::milliseconds(2));
+        }
+        return !until.empty() && child.out().find(until) != std::string::npos;
+    };
+    pump_for(0.3, "");
+    std::vector<double> delays;
+    clock::time_point last_line;
+    for (int i = 0; i < 8; ++i) {
+        const std::string heading = fmt::format("{}.5", 90 + i);
+        child.write_input(framed("HCHDG," + heading + ",,,12.6,W"));
+        last_line = clock::now();
+        const bool out = pump_for(1.0, "$HCHDG," + heading + ",0.0,E,12.6,W*");
+        delays.push_back(out ? std::chrono::duration<double>(clock::now() - last_line).count() : 1.0);
+        pump_for(0.3, "");
+    }
+    const system::ProcessResult r = child.wait(std::chrono::milliseconds(5000));
+    const double ended_after = std::chrono::duration<double>(clock::now() - last_line).count();
+    int prompt = 0;
+    std::string shown;
+    for (const double d : delays) {
+        if (d <= 0.050) ++prompt;
+        shown += fmt::format(" {:.3f}", d);
+    }
+    // Each within 50 ms; a loaded machine may delay one or two a little, never to the end of the input.
+    EXPECT_GE(prompt, 6) << "seconds from each HDG in to its corrected HDG out:" << shown;
+    EXPECT_LT(*std::max_element(delays.begin(), delays.end()), 0.5) << shown;
+    EXPECT_FALSE(r.timed_out) << "--idle-timeout 0.5 must end a quiet pipe";
+    EXPECT_TRUE(r.exited);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_GE(ended_after, 0.45) << "not before the idle timeout";
+    EXPECT_LT(ended_after, 3.0);
+    EXPECT_NE(r.err.find("feed: 9 lines"), std::string::npos) << "the report, on stderr with --output -:\n" << r.err;
+    EXPECT_NE(r.out.find("$HCHDG,97.5,0.0,E,12.6,W*"), std::string::npos) << r.out;
 }
 
 }  // namespace

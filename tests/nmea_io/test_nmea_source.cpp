@@ -1,11 +1,15 @@
 // The NMEA sources (binnacle/nmea_io/nmea_source.hpp): source names, the loggers' time stamps (checked against
 // calendar.timegm values computed independently), files plain and gzip (written by zlib, the referee),
-// long lines, a truncated gzip, and UDP and TCP on 127.0.0.1 with peers that flood, send 64 KB
+// long lines, a truncated gzip, live streams (a FIFO, read like standard input from a pipe) with a slow
+// writer, an idle one and gzip arriving in pieces, and UDP and TCP on 127.0.0.1 with peers that flood, send 64 KB
 // datagrams and disconnect.
 #include <arpa/inet.h>
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <netinet/in.h>
@@ -193,6 +197,158 @@ TEST_F(NmeaFiles, TheCallbackStopsTheFile) {
     int n = 0;
     read_source(parse_source((dir_ / "plain.nmea").string()), {}, s, [&](const RawLine&) { return ++n < 10; });
     EXPECT_EQ(n, 10);
+}
+
+// --- live streams: a FIFO is read as standard input from a pipe is (the same reader) ----------------------
+
+double now_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+/// A writer on a FIFO: opens it (which waits for the reader), writes each piece after its pause, then keeps
+/// the FIFO open for `hold_s` more before closing it. The time each piece was written is kept.
+class FifoWriter {
+public:
+    struct Piece {
+        std::string bytes;
+        double pause_before_s;
+    };
+    FifoWriter(const fs::path& fifo, std::vector<Piece> pieces, double hold_s)
+        : pieces_(std::move(pieces)), written_at_(pieces_.size(), 0.0) {
+        thread_ = std::thread([this, fifo, hold_s] {
+            const int fd = ::open(fifo.c_str(), O_WRONLY | O_CLOEXEC);
+            if (fd < 0) return;
+            for (std::size_t i = 0; i < pieces_.size(); ++i) {
+                std::this_thread::sleep_for(std::chrono::duration<double>(pieces_[i].pause_before_s));
+                written_at_[i] = now_s();
+                const std::string& b = pieces_[i].bytes;
+                if (::write(fd, b.data(), b.size()) != static_cast<ssize_t>(b.size())) break;
+            }
+            const double until = now_s() + hold_s;
+            while (now_s() < until && !quit_) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+            closed_at_ = now_s();
+            ::close(fd);
+        });
+    }
+    ~FifoWriter() { join(); }
+    void join() {
+        quit_ = true;
+        if (thread_.joinable()) thread_.join();
+    }
+    double written_at(std::size_t i) const { return written_at_[i]; }
+    double closed_at() const { return closed_at_; }
+
+private:
+    std::vector<Piece> pieces_;
+    std::vector<double> written_at_;
+    double closed_at_ = 0;
+    std::atomic<bool> quit_{false};
+    std::thread thread_;
+};
+
+fs::path make_fifo(const fs::path& dir) {
+    const fs::path p = dir / "feed.fifo";
+    if (::mkfifo(p.c_str(), 0600) != 0) ADD_FAILURE() << "mkfifo: " << std::strerror(errno);
+    return p;
+}
+
+TEST_F(NmeaFiles, ALiveStreamHandsOverEachLineAsItArrives) {
+    // Six lines, 0.25 s apart, then the writer holds the FIFO open for 2 s. Read in 128 KiB blocks (as
+    // standard input was), nothing would come before the writer closes: each line 2 s late or more.
+    const fs::path fifo = make_fifo(dir_);
+    std::vector<FifoWriter::Piece> pieces;
+    for (int i = 0; i < 6; ++i) pieces.push_back({i % 2 ? "$HEHDT,271.1,T*2A\r\n" : "$HCHDG,98.3,0.0,E,12.6,W*57\n", 0.25});
+    FifoWriter writer(fifo, pieces, 2.0);
+    std::vector<double> got_at;
+    int waits = 0;
+    SourceOptions o;
+    o.on_wait = [&] { ++waits; };
+    SourceStats stats;
+    read_source(parse_source(fifo.string()), o, stats, [&](const RawLine& l) {
+        got_at.push_back(now_s());
+        EXPECT_FALSE(l.received_s.has_value()) << "a pipe's lines are timed by their own stamps or the GNSS clock";
+        return true;
+    });
+    writer.join();
+    ASSERT_EQ(got_at.size(), 6u);
+    int prompt = 0;
+    double worst = 0;
+    for (std::size_t i = 0; i < got_at.size(); ++i) {
+        const double delay = got_at[i] - writer.written_at(i);
+        worst = std::max(worst, delay);
+        if (delay <= 0.050) ++prompt;
+    }
+    // Within 50 ms each; a loaded machine may delay one or two, never by a block's worth of waiting.
+    EXPECT_GE(prompt, 4) << "lines handed over within 50 ms of their arrival; worst " << worst << " s";
+    EXPECT_LT(worst, 1.0);
+    EXPECT_GE(waits, 6) << "the caller hears of every wait after a line (to flush its output)";
+    EXPECT_EQ(stats.lines, 6u);
+}
+
+TEST_F(NmeaFiles, TheIdleTimeoutEndsAQuietStream) {
+    // One line, then silence with the FIFO held open for 6 s: the idle timeout of 0.4 s ends the reading
+    // about 0.4 s after the line, long before the writer closes.
+    const fs::path fifo = make_fifo(dir_);
+    FifoWriter writer(fifo, {{"$HEHDT,271.1,T*2A\n", 0.1}}, 6.0);
+    SourceOptions o;
+    o.idle_timeout_s = 0.4;
+    SourceStats stats;
+    std::vector<std::string> lines;
+    read_source(parse_source(fifo.string()), o, stats, [&](const RawLine& l) {
+        lines.emplace_back(l.text);
+        return true;
+    });
+    const double ended = now_s();
+    const double since_line = ended - writer.written_at(0);
+    writer.join();
+    ASSERT_EQ(lines.size(), 1u);
+    EXPECT_GE(since_line, 0.4);
+    EXPECT_LT(since_line, 2.5) << "ended by the idle timeout, not by the writer closing after 6 s";
+    EXPECT_LT(ended, writer.closed_at());
+}
+
+TEST_F(NmeaFiles, AGzipStreamIsInflatedAsItArrives) {
+    // gzip written by zlib (the referee), as two members one after the other, sent in 7-byte pieces;
+    // then the same cut short, which is an input error.
+    const std::string text = sample_log(301);
+    auto gzip_of = [&](const std::string& t, const char* name) {
+        gzFile gz = gzopen((dir_ / name).c_str(), "wb");
+        gzwrite(gz, t.data(), static_cast<unsigned>(t.size()));
+        gzclose(gz);
+        std::ifstream in(dir_ / name, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    const std::string bytes = gzip_of(text.substr(0, 1000), "a.gz") + gzip_of(text.substr(1000), "b.gz");
+    std::vector<FifoWriter::Piece> pieces;
+    for (std::size_t i = 0; i < bytes.size(); i += 7) pieces.push_back({bytes.substr(i, 7), 0.0});
+    SourceStats stats;
+    std::vector<std::string> lines;
+    {
+        const fs::path fifo = make_fifo(dir_);
+        FifoWriter writer(fifo, pieces, 0.0);
+        lines = read_all(fifo.string(), stats);
+    }
+    ASSERT_EQ(lines.size(), 301u);
+    EXPECT_TRUE(stats.gzip);
+    EXPECT_EQ(stats.bytes, text.size()) << "the bytes decompressed, as for a gzip file";
+    EXPECT_EQ(lines[0], "$HCHDG,98.3,0.0,E,12.6,W*57");
+    EXPECT_EQ(lines[1], "$HEHDT,271.1,T*2A");
+    for (const auto& l : lines) EXPECT_TRUE(parse_sentence(l).ok()) << l;
+
+    fs::remove(dir_ / "feed.fifo");
+    const fs::path fifo = make_fifo(dir_);
+    FifoWriter cut(fifo, {{bytes.substr(0, bytes.size() / 3), 0.0}}, 0.0);
+    SourceStats s2;
+    EXPECT_THROW(read_all(fifo.string(), s2), InputError);
+}
+
+TEST_F(NmeaFiles, ARegularFileIsNeverWaitedFor) {
+    std::ofstream(dir_ / "plain.nmea", std::ios::binary) << sample_log(1000);
+    SourceOptions o;
+    int waits = 0;
+    o.on_wait = [&] { ++waits; };
+    o.idle_timeout_s = 1e-9;  // streams only: a file is read to its end whatever the idle timeout
+    SourceStats s;
+    EXPECT_EQ(read_all((dir_ / "plain.nmea").string(), s, o).size(), 1000u);
+    EXPECT_EQ(waits, 0);
 }
 
 /// A free UDP/TCP port on 127.0.0.1 (bind to 0 and ask).

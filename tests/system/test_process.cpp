@@ -1,6 +1,6 @@
 // binnacle/system/process.hpp: the runner against /bin/sh and coreutils, whose behaviour is known
 // independently: exit statuses, signals, the deadline, both streams big at once, input bigger than a pipe,
-// a program that does not read its input, caps, the environment, the working directory, a missing program.
+// a program that does not read its input, input kept open and fed piece by piece, caps, the environment, the working directory, a missing program.
 #include <signal.h>
 #include <unistd.h>
 
@@ -180,6 +180,34 @@ TEST(Process, AStartedChildCanBeWatchedSignalledAndReaped) {
     EXPECT_EQ(r.term_signal, SIGINT);
     EXPECT_FALSE(c.running());
     EXPECT_GT(r.seconds, 0.0);
+}
+
+TEST(Process, KeptOpenInputIsFedPieceByPieceThenClosed) {
+    // cat echoes each piece as it comes; it ends only when its input is closed.
+    ProcessOptions o;
+    o.input = "first\n";
+    o.keep_input_open = true;
+    ChildProcess c({"/bin/cat"}, o);
+    auto pump_until = [&](const std::string& want) {
+        const auto until = std::chrono::steady_clock::now() + 10s;
+        while (c.out() != want && std::chrono::steady_clock::now() < until) c.pump(20ms);
+        return c.out();
+    };
+    EXPECT_EQ(pump_until("first\n"), "first\n");
+    c.pump(200ms);
+    EXPECT_TRUE(c.running()) << "all of the input written, yet standard input stays open";
+    c.write_input("second\n");
+    EXPECT_EQ(pump_until("first\nsecond\n"), "first\nsecond\n");
+    c.write_input("third");
+    c.close_input();
+    const ProcessResult r = c.wait(10s);
+    EXPECT_TRUE(r.exited);
+    EXPECT_EQ(r.exit_code, 0);
+    EXPECT_EQ(r.out, "first\nsecond\nthird");
+    ProcessOptions once;
+    once.input = "x";
+    ChildProcess closed({"/bin/cat"}, once);
+    EXPECT_THROW(closed.write_input("y"), std::logic_error) << "only with keep_input_open";
 }
 
 TEST(Process, DestroyingARunningChildKillsAndReapsIt) {
