@@ -314,7 +314,9 @@ int run_nmea(NmeaCliOptions& o) {
                         v.magnetic_deviation_deg = dev;
                         v.magnetic_variation_deg = last_variation;
                         if (last_variation) v.heading_true_deg = kk + dev + *last_variation;
-                        sink->put(nmea::signalk_delta(v, nmea::iso8601_utc(*t)) + "\n");
+                        nmea::SignalKSource source;
+                        source.talker = o.output_talker;
+                        sink->put(nmea::signalk_delta(v, nmea::iso8601_utc(*t), source) + "\n");
                     }
                 }
             }
@@ -433,7 +435,7 @@ Runner add_nmea(CLI::App& app) {
                     "udp://HOST:PORT")->check(names_file());
     cmd->add_option("--output-format", o->output_format, "nmea (HDG with deviation and variation, and HDT) or signalk (deltas)")
         ->capture_default_str();
-    cmd->add_option("--output-talker", o->output_talker, "the talker of the sentences sent")->capture_default_str();
+    cmd->add_option("--output-talker", o->output_talker, "the talker of the sentences sent (and of the Signal K deltas' source)")->capture_default_str();
     cmd->add_option("--observations", o->observations, "write every steady observation to FILE as JSON Lines")->check(names_file());
     cmd->add_option("--report-every", o->report_every_s, "also print the report every N seconds of feed time")
         ->check(finite_range(0, 1e7));

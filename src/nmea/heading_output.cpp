@@ -72,7 +72,8 @@ std::string format_hdt(std::string_view talker, double true_heading_deg) {
     return with_checksum(body);
 }
 
-std::string signalk_delta(const SignalKHeading& v, std::string_view timestamp_iso, std::string_view source_label) {
+std::string signalk_delta(const SignalKHeading& v, std::string_view timestamp_iso, const SignalKSource& source) {
+    check_talker(source.talker);
     constexpr double rad = std::numbers::pi / 180.0;
     nlohmann::json values = nlohmann::json::array();
     auto add = [&](const char* path, std::optional<double> deg, bool heading) {
@@ -85,7 +86,9 @@ std::string signalk_delta(const SignalKHeading& v, std::string_view timestamp_is
     add("navigation.headingTrue", v.heading_true_deg, true);
     add("navigation.magneticDeviation", v.magnetic_deviation_deg, false);
     add("navigation.magneticVariation", v.magnetic_variation_deg, false);
-    nlohmann::json update = {{"source", {{"label", std::string(source_label)}}}, {"values", values}};
+    nlohmann::json src = {{"label", source.label}, {"type", source.type}, {"talker", source.talker},
+                          {"sentence", source.sentence}};
+    nlohmann::json update = {{"source", src}, {"values", values}};
     if (!timestamp_iso.empty()) update["timestamp"] = std::string(timestamp_iso);
     const nlohmann::json delta = {{"context", "vessels.self"}, {"updates", nlohmann::json::array({update})}};
     return delta.dump();

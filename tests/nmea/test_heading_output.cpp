@@ -63,7 +63,24 @@ TEST(HeadingOutput, SignalKDelta) {
     EXPECT_EQ(j.at("context"), "vessels.self");
     const auto& u = j.at("updates").at(0);
     EXPECT_EQ(u.at("timestamp"), "2026-06-01T12:00:00.100Z");
-    EXPECT_EQ(u.at("source").at("label"), "binnacle");
+    // Signal K's schemas/definitions.json, "source": an object with the strings `label` and `type`
+    // required, and for NMEA 0183 the strings `talker` (the talker id) and `sentence` (the sentence type),
+    // as in the specification's example {"type":"NMEA0183","label":"NMEA0183-1","talker":"GP","sentence":"RMC"}.
+    const auto& src = u.at("source");
+    for (const char* key : {"label", "type", "talker", "sentence"}) {
+        ASSERT_TRUE(src.contains(key)) << key;
+        EXPECT_TRUE(src.at(key).is_string()) << key;
+    }
+    EXPECT_EQ(src.at("label"), "binnacle");
+    EXPECT_EQ(src.at("type"), "NMEA0183");
+    EXPECT_EQ(src.at("talker"), "HC") << "binnacle's default output talker";
+    EXPECT_EQ(src.at("sentence"), "HDG");
+    EXPECT_EQ(src.size(), 4u);
+    SignalKSource other;
+    other.talker = "II";
+    EXPECT_EQ(nlohmann::json::parse(signalk_delta(v, "", other)).at("updates").at(0).at("source").at("talker"), "II");
+    other.talker = "hc";
+    EXPECT_THROW(signalk_delta(v, "", other), InputError) << "a talker is two upper-case letters or digits";
     std::map<std::string, double> got;
     for (const auto& p : u.at("values")) got[p.at("path").get<std::string>()] = p.at("value").get<double>();
     const double r = std::numbers::pi / 180;

@@ -198,12 +198,16 @@ TEST_F(NmeaCli, TheCorrectedHeadingCarriesTheSimulatorsDeviation) {
     EXPECT_LT(worst, 6.0);
     // Output to standard output: the report goes to stderr, stdout is only sentences.
     const RunResult s = bn({"nmea", "v.nmea", "--coefficients", table, "--lambda", fixed(t.at("lambda")), "--output",
-                            "-", "--output-format", "signalk"});
+                            "-", "--output-format", "signalk", "--output-talker", "II"});
     ASSERT_EQ(s.exit_code, 0) << s.describe();
     std::istringstream so(s.out);
     ASSERT_TRUE(std::getline(so, line));
     const json delta = parse_json(line, "a Signal K delta");
     EXPECT_EQ(delta.at("context"), "vessels.self");
+    // The source as the Signal K schema asks (label and type required; NMEA 0183's talker and sentence):
+    // the talker is the one asked for, so a server names it "binnacle.II".
+    EXPECT_EQ(delta.at("updates").at(0).at("source"),
+              json::parse(R"({"label":"binnacle","type":"NMEA0183","talker":"II","sentence":"HDG"})"));
     EXPECT_NE(s.err.find("Deviation monitor"), std::string::npos) << "the report on stderr";
 }
 

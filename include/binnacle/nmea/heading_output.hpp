@@ -7,7 +7,8 @@
 // The framing and the checksum are sentence_writer.hpp's (with_checksum). Angles are written with one decimal (the sensors' resolution), headings in [0, 360).
 //
 // Signal K (signalk.org, specification 1.7, "Delta format"): one JSON object
-//   {"context":"vessels.self","updates":[{"source":{"label":"binnacle"},"timestamp":"…Z",
+//   {"context":"vessels.self","updates":[{"source":{"label":"binnacle","type":"NMEA0183","talker":"HC",
+//     "sentence":"HDG"},"timestamp":"…Z",
 //     "values":[{"path":"navigation.headingMagnetic","value":…}, …]}]}
 // with every angle in radians (Signal K's unit), east positive, headings in [0, 2π).
 #pragma once
@@ -39,8 +40,19 @@ struct SignalKHeading {
     std::optional<double> magnetic_deviation_deg;  ///< navigation.magneticDeviation
     std::optional<double> magnetic_variation_deg;  ///< navigation.magneticVariation
 };
+/// The update's `source`, with the fields the Signal K specification asks of one (schemas/definitions.json,
+/// "source": `label` and `type` required; for NMEA 0183 also `talker` and `sentence`, as in its "Direct
+/// Inclusion Method" example). A server names the source label.talker ("binnacle.HC"); without a talker
+/// signalk-server shows it as "binnacle.XX". The values are what binnacle sends as its HDG: talker is the
+/// output talker (binnacle nmea --output-talker), sentence "HDG".
+struct SignalKSource {
+    std::string label = "binnacle";
+    std::string type = "NMEA0183";
+    std::string talker = "HC";    ///< two upper-case letters or digits (checked like format_hdg's)
+    std::string sentence = "HDG";
+};
 std::string signalk_delta(const SignalKHeading& values, std::string_view timestamp_iso,
-                          std::string_view source_label = "binnacle");
+                          const SignalKSource& source = {});
 
 /// The ISO 8601 UTC text of a Unix time, with milliseconds: 1780315200.1 → "2026-06-01T12:00:00.100Z".
 std::string iso8601_utc(double unix_seconds);
