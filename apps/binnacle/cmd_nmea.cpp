@@ -381,14 +381,14 @@ Runner add_nmea(CLI::App& app) {
                     "a log file (plain or gzip, with or without time stamps), - (standard input), "
                     "udp://[ADDRESS]:PORT (listen; 10110 by default) or tcp://HOST:PORT")
         ->required();
-    o->table.add_to(*cmd, false);
+    o->table.add_to(*cmd, true);  // a table is needed (or --vessel, --record): no ideal-compass default
     cmd->get_option("--record")
         ->description("the compass record (an SQLite file; the table from its vessel's latest full adjustment, "
                       "--vessel when it holds several), or instead of --coefficients/--lambda the JSON of "
                       "binnacle analyze --json");
     auto* vessel = cmd->add_option("--vessel", o->vessel, "the table from this vessel's latest full adjustment in the record");
     cmd->add_option("--compass", o->compass, "with --vessel: the compass (default: the standard one)")->needs(vessel);
-    cmd->add_option("--db", o->db, "the compass record (default $BINNACLE_DB or ~/.local/share/binnacle/record.db)")->check(names_file());
+    add_db_option(cmd, o->db);
     cmd->add_flag("--store", o->store, "with --vessel: keep the single-course estimate as an actualization in the record");
     cmd->add_option("--variation", o->variation,
                     "WMM (the World Magnetic Model at the GNSS position, the default), hdg (the HDG sentence's), or "
@@ -444,7 +444,7 @@ Runner add_nmea(CLI::App& app) {
     cmd->add_flag("--json", o->json, "the report as JSON");
     describe(*cmd,
              "  binnacle nmea voyage.nmea.gz --coefficients 0.3,1.0,-1.1,1.3,0.4 --lambda 0.92\n"
-             "  binnacle nmea voyage.nmea --record ~/.local/share/binnacle/record.db --json   # its one vessel\n"
+             "  binnacle nmea voyage.nmea --record ~/.local/share/binnacle/binnacle.db --json   # its one vessel\n"
              "  binnacle nmea udp://:10110 --vessel 9074729 --output udp://192.168.1.255:10111 --report-every 600\n"
              "  binnacle simulate --nmea examples/voyage.json | binnacle nmea - --coefficients 0.3,1.0,-1.1,1.3,0.4 "
              "--lambda 0.92 --json\n"
