@@ -259,6 +259,8 @@ int run_nmea(NmeaCliOptions& o) {
     so.stop = &stop_requested;
     so.duration_s = o.duration_s;
     so.idle_timeout_s = o.idle_timeout_s;
+    // A live feed's corrected heading goes out as soon as its line is in, not when a buffer fills.
+    if (sink && sink->to_stdout()) so.on_wait = [] { std::cout << std::flush; };
     nmea::SourceStats sstats;
     nmea::ParseStats pstats;
     nmea::LogClock clock;
@@ -312,7 +314,9 @@ int run_nmea(NmeaCliOptions& o) {
                         v.magnetic_deviation_deg = dev;
                         v.magnetic_variation_deg = last_variation;
                         if (last_variation) v.heading_true_deg = kk + dev + *last_variation;
-                        sink->put(nmea::signalk_delta(v, nmea::iso8601_utc(*t)) + "\n");
+                        nmea::SignalKSource source;
+                        source.talker = o.output_talker;
+                        sink->put(nmea::signalk_delta(v, nmea::iso8601_utc(*t), source) + "\n");
                     }
                 }
             }
@@ -377,14 +381,14 @@ Runner add_nmea(CLI::App& app) {
                     "a log file (plain or gzip, with or without time stamps), - (standard input), "
                     "udp://[ADDRESS]:PORT (listen; 10110 by default) or tcp://HOST:PORT")
         ->required();
-    o->table.add_to(*cmd, false);
+    o->table.add_to(*cmd, true);  // a table is needed (or --vessel, --record): no ideal-compass default
     cmd->get_option("--record")
         ->description("the compass record (an SQLite file; the table from its vessel's latest full adjustment, "
                       "--vessel when it holds several), or instead of --coefficients/--lambda the JSON of "
                       "binnacle analyze --json");
     auto* vessel = cmd->add_option("--vessel", o->vessel, "the table from this vessel's latest full adjustment in the record");
     cmd->add_option("--compass", o->compass, "with --vessel: the compass (default: the standard one)")->needs(vessel);
-    cmd->add_option("--db", o->db, "the compass record (default $BINNACLE_DB or ~/.local/share/binnacle/record.db)")->check(names_file());
+    add_db_option(cmd, o->db);
     cmd->add_flag("--store", o->store, "with --vessel: keep the single-course estimate as an actualization in the record");
     cmd->add_option("--variation", o->variation,
                     "WMM (the World Magnetic Model at the GNSS position, the default), hdg (the HDG sentence's), or "
@@ -431,19 +435,20 @@ Runner add_nmea(CLI::App& app) {
                     "udp://HOST:PORT")->check(names_file());
     cmd->add_option("--output-format", o->output_format, "nmea (HDG with deviation and variation, and HDT) or signalk (deltas)")
         ->capture_default_str();
-    cmd->add_option("--output-talker", o->output_talker, "the talker of the sentences sent")->capture_default_str();
+    cmd->add_option("--output-talker", o->output_talker, "the talker of the sentences sent (and of the Signal K deltas' source)")->capture_default_str();
     cmd->add_option("--observations", o->observations, "write every steady observation to FILE as JSON Lines")->check(names_file());
     cmd->add_option("--report-every", o->report_every_s, "also print the report every N seconds of feed time")
         ->check(finite_range(0, 1e7));
-    cmd->add_option("--duration", o->duration_s, "streams: stop after N seconds")->check(finite_range(0, 1e9));
-    cmd->add_option("--idle-timeout", o->idle_timeout_s, "streams: stop after N seconds without a line")->check(finite_range(0, 1e9));
+    cmd->add_option("--duration", o->duration_s, "streams (UDP, TCP, a pipe on standard input): stop after N seconds")->check(finite_range(0, 1e9));
+    cmd->add_option("--idle-timeout", o->idle_timeout_s, "streams (UDP, TCP, a pipe on standard input): stop after N seconds without input")->check(finite_range(0, 1e9));
     cmd->add_flag("--json", o->json, "the report as JSON");
     describe(*cmd,
              "  binnacle nmea voyage.nmea.gz --coefficients 0.3,1.0,-1.1,1.3,0.4 --lambda 0.92\n"
-             "  binnacle nmea voyage.nmea --record ~/.local/share/binnacle/record.db --json   # its one vessel\n"
+             "  binnacle nmea voyage.nmea --record ~/.local/share/binnacle/binnacle.db --json   # its one vessel\n"
              "  binnacle nmea udp://:10110 --vessel 9074729 --output udp://192.168.1.255:10111 --report-every 600\n"
              "  binnacle simulate --nmea examples/voyage.json | binnacle nmea - --coefficients 0.3,1.0,-1.1,1.3,0.4 "
              "--lambda 0.92 --json\n"
+             "  nc 192.168.1.10 10110 | binnacle nmea - --vessel 9074729 --output - --idle-timeout 30   # each line as it comes\n"
              "Stop a stream with Ctrl-C: the report follows. Malformed lines are counted, never fatal.");
     return [o] { return run_nmea(*o); };
 }
