@@ -65,6 +65,7 @@ struct NmeaCliOptions {
     std::string observations;
     double report_every_s = 0;
     double duration_s = 0, idle_timeout_s = 0;
+    bool strict_length = false;
     bool json = false;
 };
 
@@ -145,6 +146,11 @@ ordered_json feed_json(const nmea::ParseStats& p, const nmea::SourceStats& s, st
         refused[std::string(nmea::name(static_cast<nmea::Reason>(i)))] = p.refused[i];
     j["parsed"] = parsed;
     j["refused"] = refused;
+    ordered_json lenient = ordered_json::object();
+    for (std::size_t i = 0; i < nmea::short_form_count; ++i)
+        lenient[std::string(nmea::name(static_cast<nmea::ShortForm>(i)))] = p.lenient[i];
+    j["lenient"] = lenient;
+    j["over_82"] = p.over_82;
     j["without_time"] = untimed;
     if (spec.kind == nmea::SourceSpec::Kind::udp) j["datagrams"] = s.datagrams;
     if (spec.kind == nmea::SourceSpec::Kind::tcp) {
@@ -164,6 +170,14 @@ std::string feed_text(const nmea::ParseStats& p, const nmea::SourceStats& s, std
             refused.append(fmt::format(" {} ({}) {};", nmea::name(static_cast<nmea::Reason>(i)),
                                        nmea::describe(static_cast<nmea::Reason>(i)), p.refused[i]));
     out.append("\n  parsed:").append(parsed.empty() ? " none" : parsed);
+    if (p.lenient_total()) {
+        out.append("\n  lenient (short forms, parsed):");
+        for (std::size_t i = 0; i < nmea::short_form_count; ++i)
+            if (p.lenient[i])
+                out.append(fmt::format(" {} ({}) {};", nmea::name(static_cast<nmea::ShortForm>(i)),
+                                       nmea::describe(static_cast<nmea::ShortForm>(i)), p.lenient[i]));
+    }
+    if (p.over_82) out.append(fmt::format("\n  parsed over the standard's 82 characters: {}", p.over_82));
     if (!refused.empty()) out.append("\n  refused:").append(refused);
     if (s.too_long) out.append(fmt::format("\n  lines over the length limit: {}", s.too_long));
     if (untimed) out.append(fmt::format("\n  lines before the feed had a time: {}", untimed));
@@ -261,6 +275,8 @@ int run_nmea(NmeaCliOptions& o) {
     so.idle_timeout_s = o.idle_timeout_s;
     nmea::SourceStats sstats;
     nmea::ParseStats pstats;
+    nmea::ParserOptions parser_options;
+    if (o.strict_length) parser_options.max_length = nmea::ParserOptions::standard_max_length;
     nmea::LogClock clock;
     std::uint64_t untimed = 0;
     std::optional<double> next_report;
@@ -280,7 +296,7 @@ int run_nmea(NmeaCliOptions& o) {
         nmea::read_source(spec, so, sstats, [&](const nmea::RawLine& raw) {
             const nmea::TimestampedLine tl = nmea::split_timestamp(raw.text);
             if (tl.header) return true;
-            const nmea::ParseResult r = nmea::parse_sentence(tl.sentence);
+            const nmea::ParseResult r = nmea::parse_sentence(tl.sentence, parser_options);
             pstats.count(r);
             if (!r.ok()) return true;
             const nmea::Sentence& s = r.sentence();
@@ -304,7 +320,7 @@ int run_nmea(NmeaCliOptions& o) {
                     const double dev = rad_to_deg(deviation_on_compass_course(table.coefficients, deg_to_rad(kk)));
                     const std::optional<double> last_variation = variation.at(*t, *hdg);
                     if (o.output_format == "nmea") {
-                        sink->put(nmea::format_hdg(o.output_talker, kk, dev, last_variation));
+                        sink->put(nmea::format_hdg(o.output_talker, *hdg, dev, last_variation));
                         if (last_variation) sink->put(nmea::format_hdt(o.output_talker, kk + dev + *last_variation));
                     } else {
                         nmea::SignalKHeading v;
@@ -437,10 +453,14 @@ Runner add_nmea(CLI::App& app) {
         ->check(finite_range(0, 1e7));
     cmd->add_option("--duration", o->duration_s, "streams: stop after N seconds")->check(finite_range(0, 1e9));
     cmd->add_option("--idle-timeout", o->idle_timeout_s, "streams: stop after N seconds without a line")->check(finite_range(0, 1e9));
+    cmd->add_flag("--strict-length", o->strict_length,
+                  "refuse sentences longer than the standard's 82 characters (default: up to 164, those over 82 "
+                  "counted as over_82)");
     cmd->add_flag("--json", o->json, "the report as JSON");
     describe(*cmd,
              "  binnacle nmea voyage.nmea.gz --coefficients 0.3,1.0,-1.1,1.3,0.4 --lambda 0.92\n"
              "  binnacle nmea voyage.nmea --record ~/.local/share/binnacle/record.db --json   # its one vessel\n"
+             "  binnacle nmea bridge.nmea --coefficients 0.3,1.0,-1.1,1.3,0.4 --lambda 0.92 --strict-length\n"
              "  binnacle nmea udp://:10110 --vessel 9074729 --output udp://192.168.1.255:10111 --report-every 600\n"
              "  binnacle simulate --nmea examples/voyage.json | binnacle nmea - --coefficients 0.3,1.0,-1.1,1.3,0.4 "
              "--lambda 0.92 --json\n"

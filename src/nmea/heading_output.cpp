@@ -40,14 +40,23 @@ double wrap_2pi(double rad) {
     return r;
 }
 
-}  // namespace
+/// The shortest decimal text that reads back as `v` (0 ≤ v ≤ 360), without an exponent: 274.07 → "274.07".
+std::string shortest_fixed(double v) {
+    std::string t = fmt::format("{}", v);
+    if (t.find('e') == std::string::npos) return t;
+    // Only below 1e-4, where {} writes "d.ddde-XX": the same digits, moved behind "0." and XX − 1 zeros.
+    const std::size_t e = t.find('e');
+    std::string digits = t.substr(0, e);
+    digits.erase(std::remove(digits.begin(), digits.end(), '.'), digits.end());
+    const int exponent = std::stoi(t.substr(e + 1));
+    return "0." + std::string(static_cast<std::size_t>(-exponent - 1), '0') + digits;
+}
 
-std::string format_hdg(std::string_view talker, double compass_heading_deg, std::optional<double> deviation_deg,
-                       std::optional<double> variation_deg) {
-    check_talker(talker);
-    check_angle(compass_heading_deg, "heading");
+/// "HCHDG,<heading>," then the deviation and variation fields (0.1°, E/W), the body of an HDG.
+std::string hdg_body(std::string_view talker, std::string_view heading_field, std::optional<double> deviation_deg,
+                     std::optional<double> variation_deg) {
     std::string body(talker);
-    body.append(fmt::format("HDG,{:.1f},", heading_to_write(compass_heading_deg)));
+    body.append("HDG,").append(heading_field).append(",");
     auto signed_field = [&](std::optional<double> v, const char* field) {
         if (!v) {
             body.append(",");
@@ -61,7 +70,33 @@ std::string format_hdg(std::string_view talker, double compass_heading_deg, std:
     signed_field(deviation_deg, "deviation");
     body.append(",");
     signed_field(variation_deg, "variation");
-    return with_checksum(body);
+    return body;
+}
+
+}  // namespace
+
+std::string format_hdg(std::string_view talker, double compass_heading_deg, std::optional<double> deviation_deg,
+                       std::optional<double> variation_deg) {
+    check_talker(talker);
+    check_angle(compass_heading_deg, "heading");
+    return with_checksum(
+        hdg_body(talker, fmt::format("{:.1f}", heading_to_write(compass_heading_deg)), deviation_deg, variation_deg));
+}
+
+std::string format_hdg(std::string_view talker, const Hdg& received, std::optional<double> deviation_deg,
+                       std::optional<double> variation_deg) {
+    check_talker(talker);
+    if (!received.heading_deg) throw InputError("the HDG received has no heading to send back", "", 0, "heading");
+    check_angle(*received.heading_deg, "heading");
+    const std::string_view text = received.heading_text.view();
+    // The parser keeps only a field that read as a heading (digits and one '.'); a hand-made Hdg is checked.
+    const bool number = !text.empty() && std::all_of(text.begin(), text.end(), [](char c) {
+                            return (c >= '0' && c <= '9') || c == '.';
+                        }) && std::count(text.begin(), text.end(), '.') <= 1 && text != ".";
+    if (!text.empty() && !number)
+        throw InputError("the heading as received is not a number", std::string(text), 0, "heading");
+    const std::string heading = text.empty() ? shortest_fixed(*received.heading_deg) : std::string(text);
+    return with_checksum(hdg_body(talker, heading, deviation_deg, variation_deg));
 }
 
 std::string format_hdt(std::string_view talker, double true_heading_deg) {

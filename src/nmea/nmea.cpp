@@ -155,6 +155,9 @@ public:
     Fields(const char* begin, const char* end, std::size_t count) noexcept : p_(begin), end_(end), count_(count) {}
 
     std::size_t count() const noexcept { return count_; }
+    /// A parser that took a short form says which (ParseResult::short_form).
+    void took(ShortForm form) noexcept { short_form_ = static_cast<std::uint8_t>(form); }
+    std::uint8_t short_form() const noexcept { return short_form_; }
 
     std::string_view next() noexcept {
         const char* start = p_;
@@ -168,6 +171,7 @@ private:
     const char* p_;
     const char* end_;
     std::size_t count_;
+    std::uint8_t short_form_ = 0xFF;  // ParseResult::kStandard
 };
 
 // ---------------------------------------------------------------------------------------------------
@@ -396,8 +400,16 @@ bool read_date6(std::string_view f, std::optional<Date>& out) noexcept {
 ///
 /// E → positive, W → negative. A deviation or variation given without its letter is refused unless it
 /// is zero; `$HCHDG,101.1,,,7.1,W*3C` is heading 101.1°, no deviation, variation −7.1°.
+///
+/// The heading field's characters are kept too (Hdg::heading_text, when they fit), so that the HDG sent
+/// back carries the heading with the digits it came with.
 bool parse_hdg(Fields& f, Hdg& s) noexcept {
-    if (!read_direction(f.next(), s.heading_deg)) return false;
+    const std::string_view heading = f.next();
+    if (!read_direction(heading, s.heading_deg)) return false;
+    if (heading.size() <= FieldText::capacity) {
+        std::memcpy(s.heading_text.chars.data(), heading.data(), heading.size());
+        s.heading_text.size = static_cast<std::uint8_t>(heading.size());
+    }
     const std::string_view dev = f.next(), dev_ew = f.next();
     const std::string_view var = f.next(), var_ew = f.next();
     return read_east_west(dev, dev_ew, s.deviation_deg) && read_east_west(var, var_ew, s.variation_deg);
@@ -451,6 +463,11 @@ bool parse_rot(Fields& f, Rot& s) noexcept {
 ///     7 speed over ground, knots            8 course over ground, degrees true
 ///     9 date ddmmyy         10 magnetic variation, degrees          11 E or W
 ///     12 mode indicator (NMEA 2.3+; A D E F M N P R S)   [13 navigational status, NMEA 4.1: ignored]
+///
+/// The short form rmc_no_variation_hemisphere (Saab R4): exactly 11 fields, the variation null and the
+/// mode letter in the 11th field, where E/W belongs: `…,010611,,A*6A`. Only a mode letter other than E
+/// (which reads as the hemisphere of a null variation, the standard form) is taken so; a variation with
+/// a value, or any other letter, is still bad_field.
 bool parse_rmc(Fields& f, Rmc& s) noexcept {
     if (!read_time(f.next(), s.time) || !read_status(f.next(), s.status)) return false;
     const std::string_view lat = f.next(), ns = f.next(), lon = f.next(), ew = f.next();
@@ -461,6 +478,11 @@ bool parse_rmc(Fields& f, Rmc& s) noexcept {
         !read_date6(f.next(), s.date))
         return false;
     const std::string_view var = f.next(), var_ew = f.next();
+    if (f.count() == 11 && var.empty() && var_ew.size() == 1 && var_ew[0] != 'E' && var_ew[0] != 'W') {
+        if (!read_mode(var_ew, s.mode)) return false;
+        f.took(ShortForm::rmc_no_variation_hemisphere);
+        return true;
+    }
     if (!read_east_west(var, var_ew, s.variation_deg)) return false;
     return f.count() < 12 || read_mode(f.next(), s.mode);
 }
@@ -475,7 +497,11 @@ bool parse_rmc(Fields& f, Rmc& s) noexcept {
 ///     9 antenna altitude above mean sea level   10 M (metres)
 ///     11 geoidal separation (geoid above ellipsoid)   12 M (metres)
 ///     13 age of differential data, seconds      14 differential reference station ID, 0000–1023
+///
+/// The short form gga_13_fields (Saab R4): the 14th field left out, `…,W,2,,,,,,,*6A`; the station is
+/// then absent. Fewer than 13 fields is truncated (parse_sentence).
 bool parse_gga(Fields& f, Gga& s) noexcept {
+    if (f.count() == 13) f.took(ShortForm::gga_13_fields);
     if (!read_time(f.next(), s.time)) return false;
     const std::string_view lat = f.next(), ns = f.next(), lon = f.next(), ew = f.next();
     if (!read_coordinate(lat, ns, 'N', 'S', 90.0, s.latitude_deg) ||
@@ -659,10 +685,13 @@ ParseResult parse_sentence(std::string_view line, const ParserOptions& options) 
         }
         T& sentence = result.sentence_.template emplace<T>();
         sentence.talker = talker;
-        if (parse(fields, sentence))
+        if (parse(fields, sentence)) {
             result.ok_ = true;
-        else
+            result.short_form_ = fields.short_form();
+            result.over_82_ = n + 2 > ParserOptions::standard_max_length;
+        } else {
             refuse(Reason::bad_field);
+        }
     };
     switch (key(a[2], a[3], a[4])) {
         case key('H', 'D', 'G'): run(5, &parse_hdg); break;
@@ -671,7 +700,7 @@ ParseResult parse_sentence(std::string_view line, const ParserOptions& options) 
         case key('T', 'H', 'S'): run(2, &parse_ths); break;
         case key('R', 'O', 'T'): run(2, &parse_rot); break;
         case key('R', 'M', 'C'): run(11, &parse_rmc); break;
-        case key('G', 'G', 'A'): run(14, &parse_gga); break;
+        case key('G', 'G', 'A'): run(13, &parse_gga); break;  // 13: the short form gga_13_fields
         case key('V', 'T', 'G'):
             if (commas == 4 || commas >= 8)
                 run(4, &parse_vtg);
@@ -736,6 +765,25 @@ std::string_view describe(Reason reason) noexcept {
     return i < reason_count ? words[i] : std::string_view("?");
 }
 
+std::string_view name(ShortForm form) noexcept {
+    constexpr std::string_view names[] = {"rmc_no_variation_hemisphere", "gga_13_fields"};
+    const auto i = static_cast<std::size_t>(form);
+    return i < short_form_count ? names[i] : std::string_view("?");
+}
+
+std::string_view describe(ShortForm form) noexcept {
+    constexpr std::string_view words[] = {"RMC with the mode letter where the variation's E/W belongs",
+                                          "GGA without the station ID"};
+    const auto i = static_cast<std::size_t>(form);
+    return i < short_form_count ? words[i] : std::string_view("?");
+}
+
+std::uint64_t ParseStats::lenient_total() const noexcept {
+    std::uint64_t t = 0;
+    for (const auto c : lenient) t += c;
+    return t;
+}
+
 std::uint64_t ParseStats::parsed_total() const noexcept {
     std::uint64_t t = 0;
     for (const auto c : parsed) t += c;
@@ -752,6 +800,8 @@ ParseStats& ParseStats::operator+=(const ParseStats& other) noexcept {
     lines += other.lines;
     for (std::size_t i = 0; i < parsed.size(); ++i) parsed[i] += other.parsed[i];
     for (std::size_t i = 0; i < refused.size(); ++i) refused[i] += other.refused[i];
+    for (std::size_t i = 0; i < lenient.size(); ++i) lenient[i] += other.lenient[i];
+    over_82 += other.over_82;
     return *this;
 }
 

@@ -404,9 +404,8 @@ TimestampedLine split_timestamp(std::string_view line) noexcept {
         }
     }
     if (after == 0 || after >= line.size() || !separator(line[after])) {
-        // Not a time stamp we know: the sentence from its start character, if any.
-        const std::size_t start = line.find_first_of("$!");
-        if (start != std::string_view::npos) out.sentence = line.substr(start);
+        // Not a time stamp we know: the whole line, which the parser refuses as no_start unless it starts
+        // with '$' or '!'. A '$' further on is never looked for: in "# example: $HCHDG,…" it is a comment.
         return out;
     }
     std::string_view rest = line.substr(after + 1);

@@ -44,6 +44,36 @@ TEST(HeadingOutput, ReadBackByTheParser) {
     EXPECT_FALSE(r.get_if<Hdg>()->deviation_deg) << "null fields, never 0.0";
 }
 
+TEST(HeadingOutput, HdgSentBackKeepsTheReceivedHeadingDigits) {
+    // The heading field goes back with the characters it came with; deviation and variation at 0.1°.
+    // Checksums by XOR in Python.
+    const auto received = [](std::string_view line) { return *parse_sentence(line).get_if<Hdg>(); };
+    const Hdg h123 = received("$HCHDG,123.456,,,7.1,W*3A");
+    ASSERT_EQ(h123.heading_text.view(), "123.456");
+    EXPECT_EQ(format_hdg("HC", h123, 1.5, -7.1), "$HCHDG,123.456,1.5,E,7.1,W*55\r\n");
+    // 360.0 stays 360.0 (the numeric form reduces it to 0.0).
+    const Hdg h360 = received("$HCHDG,360.0,,,,*47");
+    EXPECT_EQ(format_hdg("HC", h360, 0.0, std::nullopt), "$HCHDG,360.0,0.0,E,,*2C\r\n");
+    EXPECT_EQ(format_hdg("HC", 360.0, 0.0, std::nullopt), "$HCHDG,0.0,0.0,E,,*29\r\n");
+    // Signal K's "$INHDG,180,5,E,10,W*7F": 180 stays 180, no decimal added.
+    EXPECT_EQ(format_hdg("HC", received("$INHDG,180,5,E,10,W*7F"), -2.0, -10.0), "$HCHDG,180,2.0,W,10.0,W*66\r\n");
+    // The text was not kept (padded beyond FieldText::capacity): the shortest text of the same number.
+    Hdg padded;
+    padded.heading_deg = 274.07;
+    EXPECT_EQ(format_hdg("HC", padded, std::nullopt, std::nullopt), "$HCHDG,274.07,,,,*74\r\n");
+    padded.heading_deg = 0.00001;
+    EXPECT_EQ(format_hdg("HC", padded, std::nullopt, std::nullopt), "$HCHDG,0.00001,,,,*43\r\n");
+    // No heading, or a hand-made text that is not a number: refused.
+    EXPECT_THROW(format_hdg("HC", Hdg{}, 0.0, 0.0), InputError);
+    Hdg junk = h123;
+    junk.heading_text.chars[0] = '*';
+    EXPECT_THROW(format_hdg("HC", junk, 0.0, 0.0), InputError);
+    EXPECT_THROW(format_hdg("hc", h123, 0.0, 0.0), InputError);
+    // The HDT computed keeps its own rounding: 0.1°, in [0, 360).
+    EXPECT_EQ(format_hdt("HC", 125.94), "$HCHDT,125.9,T*26\r\n");
+    EXPECT_EQ(format_hdt("HC", 360.0 + 0.1), "$HCHDT,0.1,T*28\r\n");
+}
+
 TEST(HeadingOutput, RefusesNonsense) {
     EXPECT_THROW(format_hdg("hc", 1, 0, 0), InputError);
     EXPECT_THROW(format_hdg("HCX", 1, 0, 0), InputError);

@@ -35,25 +35,60 @@ TEST(NmeaFraming, EmptyLines) {
     EXPECT_EQ(refusal("\r\n"), Reason::empty);
 }
 
-TEST(NmeaFraming, LengthLimitCountsCrLf) {
+std::string padded_hdt(std::size_t size) {  // a true heading of 274.07 with trailing zeros, `size` characters
+    std::string body = "HEHDT,274.07";
+    while (sentence(body + ",T").size() < size) body += '0';
+    return sentence(body + ",T");
+}
+
+TEST(NmeaFraming, StrictLengthLimitCountsCrLf) {
     // 80 characters before the line end is the most the standard allows (82 with CR LF).
-    const auto padded = [](std::size_t size) {  // a true heading of 274.07 with trailing zeros
-        std::string body = "HEHDT,274.07";
-        while (sentence(body + ",T").size() < size) body += '0';
-        return sentence(body + ",T");
-    };
-    const std::string longest = padded(80);
+    const ParserOptions strict{.max_length = ParserOptions::standard_max_length};
+    ASSERT_EQ(strict.max_length, 82U);
+    const std::string longest = padded_hdt(80);
     ASSERT_EQ(longest.size(), 80U);
-    EXPECT_TRUE(parse_sentence(longest).ok());
-    EXPECT_TRUE(parse_sentence(longest + "\r\n").ok());
-    EXPECT_TRUE(parse_sentence(longest + "\n").ok());
-    const std::string too_long = padded(81);
+    EXPECT_TRUE(parse_sentence(longest, strict).ok());
+    EXPECT_TRUE(parse_sentence(longest + "\r\n", strict).ok());
+    EXPECT_TRUE(parse_sentence(longest + "\n", strict).ok());
+    EXPECT_FALSE(parse_sentence(longest, strict).over_82());
+    const std::string too_long = padded_hdt(81);
     ASSERT_EQ(too_long.size(), 81U);
-    EXPECT_EQ(refusal(too_long), Reason::too_long);
-    EXPECT_EQ(refusal(too_long + "\r\n"), Reason::too_long);
+    EXPECT_EQ(refusal(too_long, strict), Reason::too_long);
+    EXPECT_EQ(refusal(too_long + "\r\n", strict), Reason::too_long);
     EXPECT_TRUE(parse_sentence(too_long, {.max_length = 83}).ok());
     EXPECT_TRUE(parse_sentence(too_long, {.max_length = 0}).ok());  // no limit
     EXPECT_EQ(refusal(std::string(100000, 'x')), Reason::too_long);  // checked before anything is scanned
+}
+
+TEST(NmeaFraming, LongerLinesUpTo164ByDefaultCountedOver82) {
+    EXPECT_EQ(ParserOptions{}.max_length, 164U);
+    // 81 characters + CR LF = 83: over the standard's 82, taken by default and marked.
+    const ParseResult r81 = parse_sentence(padded_hdt(81) + "\r\n");
+    ASSERT_TRUE(r81.ok());
+    EXPECT_TRUE(r81.over_82());
+    EXPECT_FALSE(parse_sentence(padded_hdt(80)).over_82());
+    // 162 characters + CR LF = 164, the most; one more is too long.
+    EXPECT_TRUE(parse_sentence(padded_hdt(162)).ok());
+    EXPECT_TRUE(parse_sentence(padded_hdt(162)).over_82());
+    EXPECT_EQ(refusal(padded_hdt(163)), Reason::too_long);
+    // The SkyTraq PX1172RH_DS's GGA (gpsd's test/daemon/skytraq-PX1172RH_DS.log), 92 characters + CR LF.
+    const std::string skytraq =
+        "$GPGGA,003832.000,4404.1271062,N,12118.8438377,W,5,14,0.8,1127.630,M,-20.300,M,1.000,0000*74";
+    ASSERT_EQ(skytraq.size(), 92U);
+    const ParseResult gga = parse_sentence(skytraq);
+    ASSERT_TRUE(gga.ok()) << name(gga.reason());
+    EXPECT_TRUE(gga.over_82());
+    EXPECT_FALSE(gga.short_form());
+    EXPECT_EQ(gga.get_if<Gga>()->fix_quality, 5);
+    EXPECT_EQ(gga.get_if<Gga>()->dgps_station, 0);
+    EXPECT_EQ(refusal(skytraq, {.max_length = ParserOptions::standard_max_length}), Reason::too_long);
+    // Counted: 2 over 82 of 3 parsed, and the refused line is not counted over 82.
+    ParseStats stats;
+    for_each_sentence(skytraq + "\r\n" + padded_hdt(80) + "\r\n" + padded_hdt(100) + "\r\n" + padded_hdt(170),
+                      {}, stats, [](const Sentence&) {});
+    EXPECT_EQ(stats.parsed_total(), 3U);
+    EXPECT_EQ(stats.over_82, 2U);
+    EXPECT_EQ(stats.refused_count(Reason::too_long), 1U);
 }
 
 TEST(NmeaFraming, EveryLengthAndEveryPositionOfTheEightByteScan) {

@@ -288,7 +288,118 @@ TEST(NmeaGga, FieldChecks) {
     EXPECT_EQ(bad("GPGGA,120000,,,,,1,09,1.1,,F,,M,,"), Reason::bad_field);    // feet
     EXPECT_EQ(bad("GPGGA,120000,,,,,1,09,1.1,,M,,M,,1024"), Reason::bad_field);  // station 1024
     EXPECT_EQ(bad("GPGGA,120000,,,,,1,09,-1.1,,M,,M,,"), Reason::bad_field);   // negative HDOP
-    EXPECT_EQ(bad("GPGGA,120000,,,,,1,09,1.1,,M,,M,"), Reason::truncated);     // 13 fields
+    EXPECT_EQ(bad("GPGGA,120000,,,,,1,09,1.1,,M,,M"), Reason::truncated);      // 12 fields
+    // 13 fields is the short form gga_13_fields (ShortFormsOfRealDevices below).
+}
+
+// ------------------------------------------------------------------------------------ short forms
+
+TEST(NmeaShortForms, SaabR4RmcWithTheModeWhereTheVariationLetterBelongs) {
+    // gpsd's test/daemon/saab-r4.log, line 13, with its genuine checksum: 11 fields, the variation null
+    // and the mode letter A in the 11th field (the variation's E/W).
+    const std::string line = "$GPRMC,130711.00,A,5012.790800,N,00806.879600,W,0.5,3.0,010611,,A*6A";
+    const ParseResult r = parse_sentence(line);
+    ASSERT_TRUE(r.ok()) << name(r.reason());
+    ASSERT_EQ(r.short_form(), ShortForm::rmc_no_variation_hemisphere);
+    const Rmc& s = *r.get_if<Rmc>();
+    EXPECT_EQ(s.time, (UtcTime{13, 7, 11.0}));
+    EXPECT_EQ(s.status, Status::valid);
+    EXPECT_DOUBLE_EQ(*s.latitude_deg, 50.0 + 12.7908 / 60.0);
+    EXPECT_DOUBLE_EQ(*s.longitude_deg, -(8.0 + 6.8796 / 60.0));
+    EXPECT_EQ(s.speed_knots, 0.5);
+    EXPECT_EQ(s.course_true_deg, 3.0);
+    EXPECT_EQ(s.date, (Date{2011, 6, 1}));
+    EXPECT_FALSE(s.variation_deg);
+    EXPECT_EQ(s.mode, Mode::autonomous);
+    // Every mode letter but E (a hemisphere) is taken so; D is differential.
+    EXPECT_EQ(parse_as<Rmc>(sentence("GPRMC,130711.00,A,5012.79,N,00806.87,W,0.5,3.0,010611,,D")).mode, Mode::differential);
+    // The standard forms are not short forms: 11 fields with E/W or null, 12 with the mode.
+    for (const char* body : {"GPRMC,130711.00,A,5012.79,N,00806.87,W,0.5,3.0,010611,,",
+                             "GPRMC,130711.00,A,5012.79,N,00806.87,W,0.5,3.0,010611,,E",
+                             "GPRMC,130711.00,A,5012.79,N,00806.87,W,0.5,3.0,010611,1.3,W",
+                             "GPRMC,130711.00,A,5012.79,N,00806.87,W,0.5,3.0,010611,,,A"}) {
+        const ParseResult standard = parse_sentence(sentence(body));
+        ASSERT_TRUE(standard.ok()) << body;
+        EXPECT_FALSE(standard.short_form()) << body;
+    }
+}
+
+TEST(NmeaShortForms, SaabR4GgaOfThirteenFields) {
+    // gpsd's test/daemon/saab-r4.log, line 11: 13 fields, the station ID left out.
+    const ParseResult r = parse_sentence("$GPGGA,130711,5012.790800,N,00806.879600,W,2,,,,,,,*6A");
+    ASSERT_TRUE(r.ok()) << name(r.reason());
+    ASSERT_EQ(r.short_form(), ShortForm::gga_13_fields);
+    const Gga& s = *r.get_if<Gga>();
+    EXPECT_EQ(s.time, (UtcTime{13, 7, 11.0}));
+    EXPECT_DOUBLE_EQ(*s.latitude_deg, 50.0 + 12.7908 / 60.0);
+    EXPECT_DOUBLE_EQ(*s.longitude_deg, -(8.0 + 6.8796 / 60.0));
+    EXPECT_EQ(s.fix_quality, 2);
+    EXPECT_FALSE(s.satellites);
+    EXPECT_FALSE(s.dgps_age_s);
+    EXPECT_FALSE(s.dgps_station);
+    // A 14-field GGA is the standard form.
+    const ParseResult full = parse_sentence("$GPGGA,123204.00,5106.94086,N,01701.51680,E,1,06,3.86,127.9,M,40.5,M,,*51");
+    ASSERT_TRUE(full.ok());
+    EXPECT_FALSE(full.short_form());
+}
+
+TEST(NmeaShortForms, NearMissesAreStillRefused) {
+    const auto bad = [](std::string_view body) { return refusal(sentence(body)); };
+    // RMC: a variation with a value needs E/W, not a mode letter; the letter must be a mode letter; a
+    // 12-field RMC keeps E/W in the 11th field; a 10-field RMC is short of the variation's letter.
+    EXPECT_EQ(bad("GPRMC,130711.00,A,5012.79,N,00806.87,W,0.5,3.0,010611,1.3,A"), Reason::bad_field);
+    EXPECT_EQ(bad("GPRMC,130711.00,A,5012.79,N,00806.87,W,0.5,3.0,010611,,X"), Reason::bad_field);
+    EXPECT_EQ(bad("GPRMC,130711.00,A,5012.79,N,00806.87,W,0.5,3.0,010611,,a"), Reason::bad_field);
+    EXPECT_EQ(bad("GPRMC,130711.00,A,5012.79,N,00806.87,W,0.5,3.0,010611,,AA"), Reason::bad_field);
+    EXPECT_EQ(bad("GPRMC,130711.00,A,5012.79,N,00806.87,W,0.5,3.0,010611,,A,A"), Reason::bad_field);
+    EXPECT_EQ(bad("GPRMC,130711.00,A,5012.79,N,00806.87,W,0.5,3.0,010611,"), Reason::truncated);
+    // The rest of a short-form RMC is read as strictly as ever (minutes 61, month 13).
+    EXPECT_EQ(bad("GPRMC,130711.00,A,5061.79,N,00806.87,W,0.5,3.0,010611,,A"), Reason::bad_field);
+    EXPECT_EQ(bad("GPRMC,130711.00,A,5012.79,N,00806.87,W,0.5,3.0,011311,,A"), Reason::bad_field);
+    // GGA: 12 fields is truncated; a 13-field GGA's fields are checked as ever.
+    EXPECT_EQ(bad("GPGGA,130711,5012.790800,N,00806.879600,W,2,,,,,,"), Reason::truncated);
+    EXPECT_EQ(bad("GPGGA,130711,5012.790800,N,00806.879600,W,12,,,,,,,"), Reason::bad_field);
+    EXPECT_EQ(bad("GPGGA,130711,5012.790800,N,00806.879600,W,2,,,,F,,,"), Reason::bad_field);
+    // The Saab lines with one wrong checksum digit.
+    EXPECT_EQ(refusal("$GPRMC,130711.00,A,5012.790800,N,00806.879600,W,0.5,3.0,010611,,A*6B"), Reason::bad_checksum);
+    EXPECT_EQ(refusal("$GPGGA,130711,5012.790800,N,00806.879600,W,2,,,,,,,*6B"), Reason::bad_checksum);
+}
+
+TEST(NmeaShortForms, CountedApartInParseStats) {
+    // Two short forms, one standard RMC, one refusal: 4 lines, 3 parsed, 2 lenient.
+    const std::string buffer =
+        "$GPRMC,130711.00,A,5012.790800,N,00806.879600,W,0.5,3.0,010611,,A*6A\r\n"
+        "$GPGGA,130711,5012.790800,N,00806.879600,W,2,,,,,,,*6A\r\n"
+        "$GPRMC,225446,A,4916.45,N,12311.12,W,000.5,054.7,191194,020.3,E*68\r\n"
+        "$GPGGA,130711,5012.790800,N,00806.879600,W,2,,,,,,*46\r\n";
+    ParseStats stats;
+    for_each_sentence(buffer, {}, stats, [](const Sentence&) {});
+    EXPECT_EQ(stats.lines, 4U);
+    EXPECT_EQ(stats.parsed_count(SentenceType::rmc), 2U);
+    EXPECT_EQ(stats.parsed_count(SentenceType::gga), 1U);
+    EXPECT_EQ(stats.refused_count(Reason::truncated), 1U);
+    EXPECT_EQ(stats.lenient_count(ShortForm::rmc_no_variation_hemisphere), 1U);
+    EXPECT_EQ(stats.lenient_count(ShortForm::gga_13_fields), 1U);
+    EXPECT_EQ(stats.lenient_total(), 2U);
+    ParseStats twice = stats;
+    twice += stats;
+    EXPECT_EQ(twice.lenient_count(ShortForm::gga_13_fields), 2U);
+    EXPECT_EQ(name(ShortForm::rmc_no_variation_hemisphere), "rmc_no_variation_hemisphere");
+    EXPECT_EQ(name(ShortForm::gga_13_fields), "gga_13_fields");
+}
+
+TEST(NmeaHdg, HeadingTextKeptAsSent) {
+    EXPECT_EQ(parse_as<Hdg>(sentence("HCHDG,123.456,,,7.1,W")).heading_text.view(), "123.456");
+    EXPECT_EQ(parse_as<Hdg>(sentence("HCHDG,360.0,,,,")).heading_text.view(), "360.0");
+    EXPECT_EQ(parse_as<Hdg>("$INHDG,180,5,E,10,W*7F").heading_text.view(), "180");  // [signalk]
+    EXPECT_EQ(parse_as<Hdg>(sentence("HCHDG,045.50,,,,")).heading_text.view(), "045.50");
+    EXPECT_EQ(parse_as<Hdg>("$SDHDG,,,,,*70").heading_text.view(), "");  // [signalk] null heading
+    // Longer than FieldText::capacity (23): not kept, the value still read.
+    const Hdg padded = parse_as<Hdg>(sentence("HCHDG,000000000000000000000274.07,,,,"));
+    EXPECT_EQ(padded.heading_deg, 274.07);
+    EXPECT_EQ(padded.heading_text.view(), "");
+    EXPECT_EQ(parse_as<Hdg>(sentence("HCHDG,00000000000000000274.07,,,,")).heading_text.view(),
+              "00000000000000000274.07");  // exactly 23
 }
 
 // --------------------------------------------------------------------------------------------- VTG

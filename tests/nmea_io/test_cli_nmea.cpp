@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <fstream>
 #include <map>
@@ -336,6 +337,109 @@ TEST_F(NmeaCli, HostileLogsAreCountedNeverFatal) {
     EXPECT_EQ(j.at("feed").at("parsed").at("HDT"), 1);
     EXPECT_GE(j.at("feed").at("too_long").get<int>(), 1);
     EXPECT_EQ(j.at("recommendation").at("action"), "insufficient_data");
+}
+
+TEST_F(NmeaCli, ACommentQuotingASentenceSendsNothing) {
+    // gpsd's logs quote sentences in comments. After an RMC (pynmea2's, a position for the clock), the
+    // comment must not become a heading: nothing is sent, and the comment is counted as no_start.
+    write_file("comment.nmea",
+               "$GPRMC,225446,A,4916.45,N,12311.12,W,000.5,054.7,191194,020.3,E*68\r\n"
+               "# example from the manual: $HCHDG,101.1,,,7.1,W*3C\r\n"
+               "note $HCHDG,101.1,,,7.1,W*3C\r\n");
+    const std::vector<std::string> args = {"nmea", "comment.nmea", "--coefficients", "0,0,0,0,0", "--lambda", "1",
+                                           "--variation", "hdg", "--output", "-", "--json"};
+    const RunResult r = bn(args);
+    ASSERT_EQ(r.exit_code, 0) << r.describe();
+    EXPECT_EQ(r.out, "") << "no HDG or HDT sent for a comment";
+    const json j = parse_json(r.err, "the report");
+    EXPECT_EQ(j.at("feed").at("parsed").at("HDG"), 0);
+    EXPECT_EQ(j.at("feed").at("parsed").at("RMC"), 1);
+    EXPECT_EQ(j.at("feed").at("refused").at("no_start"), 2);
+    // The same sentence on a line of its own is sent back.
+    write_file("plain.nmea",
+               "$GPRMC,225446,A,4916.45,N,12311.12,W,000.5,054.7,191194,020.3,E*68\r\n"
+               "$HCHDG,101.1,,,7.1,W*3C\r\n");
+    const RunResult plain = bn({"nmea", "plain.nmea", "--coefficients", "0,0,0,0,0", "--lambda", "1", "--variation",
+                                "hdg", "--output", "-"});
+    ASSERT_EQ(plain.exit_code, 0) << plain.describe();
+    EXPECT_EQ(plain.out, "$HCHDG,101.1,0.0,E,7.1,W*57\r\n$HCHDT,94.0,T*14\r\n");  // checksums by XOR in Python
+}
+
+TEST_F(NmeaCli, ShortFormsAndLongLinesAreCountedInTheReport) {
+    // The Saab R4's RMC and GGA short forms and the SkyTraq's 94-character GGA (gpsd's logs).
+    write_file("real.nmea",
+               "$GPGGA,130711,5012.790800,N,00806.879600,W,2,,,,,,,*6A\n"
+               "$GPRMC,130711.00,A,5012.790800,N,00806.879600,W,0.5,3.0,010611,,A*6A\n"
+               "$GPGGA,003832.000,4404.1271062,N,12118.8438377,W,5,14,0.8,1127.630,M,-20.300,M,1.000,0000*74\r\n");
+    const std::vector<std::string> base = {"nmea", "real.nmea", "--coefficients", "0,0,0,0,0", "--lambda", "1",
+                                           "--variation", "1E"};
+    std::vector<std::string> as_json = base;
+    as_json.push_back("--json");
+    const json feed = bn_json(as_json).at("feed");
+    EXPECT_EQ(feed.at("parsed").at("GGA"), 2);
+    EXPECT_EQ(feed.at("parsed").at("RMC"), 1);
+    EXPECT_EQ(feed.at("lenient").at("rmc_no_variation_hemisphere"), 1);
+    EXPECT_EQ(feed.at("lenient").at("gga_13_fields"), 1);
+    EXPECT_EQ(feed.at("over_82"), 1);
+    EXPECT_EQ(feed.at("refused").at("too_long"), 0);
+    const RunResult text = bn(base);
+    ASSERT_EQ(text.exit_code, 0) << text.describe();
+    EXPECT_NE(text.out.find("lenient (short forms, parsed): rmc_no_variation_hemisphere"), std::string::npos) << text.out;
+    EXPECT_NE(text.out.find("gga_13_fields (GGA without the station ID) 1;"), std::string::npos) << text.out;
+    EXPECT_NE(text.out.find("parsed over the standard's 82 characters: 1"), std::string::npos) << text.out;
+    // --strict-length: the standard's 82, the long GGA refused.
+    std::vector<std::string> strict = as_json;
+    strict.push_back("--strict-length");
+    const json sfeed = bn_json(strict).at("feed");
+    EXPECT_EQ(sfeed.at("parsed").at("GGA"), 1);
+    EXPECT_EQ(sfeed.at("refused").at("too_long"), 1);
+    EXPECT_EQ(sfeed.at("over_82"), 0);
+}
+
+TEST_F(NmeaCli, RealLogsEveryHdgSentBackCarriesItsHeadingAndVariation) {
+    // The B&G Zeus²'s 1457 HDG and the published ones (../shared/nmea-real, BINNACLE_NMEA_REAL_DIR), each
+    // after a ZDA of the log's day so that every HDG has a time and is sent back ($GPZDA,094700,20,08,2018,
+    // 00,00*43, checksum by XOR in Python). With --variation hdg, every HDG sent carries the received
+    // heading field's characters and the received variation; one HDG out per HDG in with a heading.
+    const char* env = std::getenv("BINNACLE_NMEA_REAL_DIR");
+    const fs::path corpus = env && *env ? fs::path(env) : fs::path(BINNACLE_NMEA_REAL_DIR);
+    if (!fs::is_directory(corpus)) GTEST_SKIP() << "the real NMEA logs are not here: " << corpus;
+    const auto fields_of = [](std::string s) {  // split at commas, without the checksum and line end
+        s = s.substr(0, s.find('*'));
+        std::vector<std::string> f;
+        std::istringstream in(s);
+        std::string x;
+        while (std::getline(in, x, ',')) f.push_back(x);
+        if (!s.empty() && s.back() == ',') f.emplace_back();
+        return f;
+    };
+    for (const char* name : {"gpsd-bundg_zeus_9.log", "published-sentences.nmea"}) {
+        const std::string log = slurp(corpus / name);
+        ASSERT_FALSE(log.empty()) << name;
+        write_file("log.nmea", "$GPZDA,094700,20,08,2018,00,00*43\r\n" + log);
+        const RunResult r = bn({"nmea", "log.nmea", "--coefficients", "0.3,1.0,-1.1,1.3,0.4", "--lambda", "0.92",
+                                "--variation", "hdg", "--output", "-"});
+        ASSERT_EQ(r.exit_code, 0) << r.describe();
+        std::vector<std::vector<std::string>> in, out;
+        std::istringstream li(log), lo(r.out);
+        for (std::string line; std::getline(li, line);)
+            if (line.size() > 6 && line[0] == '$' && line.compare(3, 4, "HDG,") == 0 && fields_of(line).at(1) != "")
+                in.push_back(fields_of(line));
+        for (std::string line; std::getline(lo, line);)
+            if (line.compare(0, 7, "$HCHDG,") == 0) out.push_back(fields_of(line));
+        ASSERT_EQ(out.size(), in.size()) << name;
+        ASSERT_EQ(in.size(), std::string(name) == "published-sentences.nmea" ? 4U : 1457U) << name;  // by hand
+        for (std::size_t i = 0; i < in.size(); ++i) {
+            ASSERT_EQ(out[i].size(), 6U);
+            EXPECT_EQ(out[i][1], in[i][1]) << name << " HDG " << i << ": the heading as received";
+            if (in[i][4].empty()) {
+                EXPECT_EQ(out[i][4], "") << name << " HDG " << i;
+            } else {
+                EXPECT_DOUBLE_EQ(std::stod(out[i][4]), std::stod(in[i][4])) << name << " HDG " << i;
+                EXPECT_EQ(out[i][5], in[i][5]) << name << " HDG " << i;
+            }
+        }
+    }
 }
 
 TEST_F(NmeaCli, BadSourcesAndOptionsAreExit2AndWriteNothing) {

@@ -86,12 +86,18 @@ TEST(NmeaTimestamp, PlainAndUnknownPrefixes) {
     EXPECT_FALSE(plain.time_s);
     EXPECT_EQ(plain.sentence, "$HEHDT,271.1,T*2A");
     EXPECT_TRUE(split_timestamp("timestamp,type,id,message").header);
-    // Not a time stamp: no time, the sentence from its '$'.
+    // Not a recognised time stamp: no time, and the whole line is the "sentence", which the parser refuses
+    // as no_start — text before a '$' that is not one of the four prefixes never yields a sentence.
     for (const char* s : {"12:00:00 $HEHDT,271.1,T*2A", "2026-13-01T12:00:00Z $HEHDT,271.1,T*2A",
-                          "12345 $HEHDT,271.1,T*2A", "2026-06-01T25:00:00Z $HEHDT,271.1,T*2A"}) {
+                          "12345 $HEHDT,271.1,T*2A", "2026-06-01T25:00:00Z $HEHDT,271.1,T*2A",
+                          " $HEHDT,271.1,T*2A", "# example from the manual: $HCHDG,101.1,,,7.1,W*3C",
+                          "# Note: Use of $AP prefix", "see !AIVDM,1,1,,A,13aEOK?P00PD2wVMdLDRhgvL289?,0*26",
+                          "\\c:1780315200 no closing backslash $HEHDT,271.1,T*2A"}) {
         const TimestampedLine l = split_timestamp(s);
         EXPECT_FALSE(l.time_s) << s;
-        EXPECT_EQ(l.sentence, "$HEHDT,271.1,T*2A") << s;
+        EXPECT_EQ(l.format, TimestampFormat::none) << s;
+        EXPECT_EQ(l.sentence, s) << s;
+        EXPECT_EQ(parse_sentence(l.sentence).reason(), Reason::no_start) << s;
     }
     // Hostile: never crashes, never reads outside.
     std::mt19937_64 rng(5);

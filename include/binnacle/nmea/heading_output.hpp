@@ -4,7 +4,10 @@
 //
 //   $HCHDG,x.x,y.y,a,z.z,b*hh<CR><LF>   compass (magnetic sensor) heading, deviation E/W, variation E/W
 //   $HCHDT,x.x,T*hh<CR><LF>             true heading = compass + deviation + variation
-// The framing and the checksum are sentence_writer.hpp's (with_checksum). Angles are written with one decimal (the sensors' resolution), headings in [0, 360).
+// The framing and the checksum are sentence_writer.hpp's (with_checksum). Angles are written with one
+// decimal (the sensors' resolution), headings in [0, 360) — except the heading of an HDG sent back for
+// one received (format_hdg with the received Hdg), which keeps the received field's characters exactly
+// ("123.456" stays "123.456", "360.0" stays "360.0"): the heading passed on is the one read.
 //
 // Signal K (signalk.org, specification 1.7, "Delta format"): one JSON object
 //   {"context":"vessels.self","updates":[{"source":{"label":"binnacle"},"timestamp":"…Z",
@@ -25,6 +28,14 @@ namespace binnacle::nmea {
 /// two characters ("HC" magnetic compass). Throws InputError for a non-finite angle or a talker that is
 /// not two upper-case letters or digits.
 std::string format_hdg(std::string_view talker, double compass_heading_deg, std::optional<double> deviation_deg,
+                       std::optional<double> variation_deg);
+
+/// HDG sent back for the HDG `received`: its heading field as received (received.heading_text: the same
+/// characters, not rounded nor reduced), with the deviation and variation given (as above, 0.1°). When the
+/// text was not kept (a field longer than FieldText::capacity, only possible with padding) the heading is
+/// written as the shortest text that reads back as the same number. Throws InputError when the HDG has
+/// no heading, the kept text is not a number, or as above.
+std::string format_hdg(std::string_view talker, const Hdg& received, std::optional<double> deviation_deg,
                        std::optional<double> variation_deg);
 
 /// HDT from the true heading (degrees, reduced to [0, 360)).

@@ -13,6 +13,11 @@
 // type or by reason, and calls back with the sentences only: a malformed line is counted and skipped,
 // never fatal.
 //
+// Real devices do not all keep to the standard. Two of their departures are taken, each named (ShortForm)
+// and counted apart in ParseStats::lenient: RMC without the variation's E/W (Saab R4) and GGA of 13 fields
+// (no station ID). Lines longer than the standard's 82 characters are taken up to ParserOptions::max_length
+// (164 by default) and counted in ParseStats::over_82; `max_length = standard_max_length` is the strict limit.
+//
 // Conventions at this edge (raw sentence values, not yet Binnacle's internal radians):
 //   - a null field (nothing between the commas) is an absent std::optional, never 0.0;
 //   - angles in degrees: headings and courses as sent (0 ≤ h ≤ 360, 360 kept as 360), deviation and
@@ -93,6 +98,17 @@ struct Date {
 // The sentences. Every struct starts with the talker; every optional is absent when its field was null.
 // The wire format of each is in the doc comment above its parser in src/nmea/nmea.cpp and in docs/nmea.md.
 
+/// A number field's characters exactly as sent ("123.456", "360.0", "045"), kept so that a value can be
+/// sent back with the digits it came with. Empty when the field was null, or longer than `capacity`
+/// (possible only with padding such as "0000000000000000000000274.07").
+struct FieldText {
+    static constexpr std::size_t capacity = 23;
+    std::array<char, capacity> chars{};
+    std::uint8_t size = 0;
+
+    constexpr std::string_view view() const noexcept { return {chars.data(), size}; }
+};
+
 /// HDG — heading, deviation and variation. The heading is the magnetic sensor's, i.e. the **compass**
 /// heading before deviation is applied: magnetic = heading + deviation, true = magnetic + variation.
 struct Hdg {
@@ -100,6 +116,7 @@ struct Hdg {
     std::optional<double> heading_deg;    // magnetic sensor (compass) heading, 0…360
     std::optional<double> deviation_deg;  // east positive, |δ| ≤ 180
     std::optional<double> variation_deg;  // east positive, |d| ≤ 180
+    FieldText heading_text;               // the heading field as sent (heading_output.hpp sends it back)
 };
 
 /// HDM — heading, magnetic (deviation already applied by the sender).
@@ -199,7 +216,7 @@ struct XdrMeasurement {
 };
 
 /// XDR — transducer measurements, up to `capacity` quadruplets (a sentence with more is refused as
-/// bad_field: within 82 characters that is only possible with empty quadruplets).
+/// bad_field: within the standard's 82 characters that is only possible with empty quadruplets).
 struct Xdr {
     static constexpr std::size_t capacity = 16;
     Talker talker;
@@ -259,6 +276,27 @@ std::string_view name(Reason reason) noexcept;
 std::string_view describe(Reason reason) noexcept;
 
 // ---------------------------------------------------------------------------------------------------
+// The short forms devices in the field send, taken although the standard does not have them. Each is one
+// exact shape (docs/nmea.md, "Short forms"); a line that is near one of them but not it is still refused.
+// gpsd, the reference for what is sane here, decodes both.
+
+enum class ShortForm : std::uint8_t {
+    /// RMC of 11 fields whose variation is null and whose 11th field, the variation's E/W, holds the mode
+    /// letter instead (a letter other than E and W): the Saab R4's
+    /// `$GPRMC,130711.00,A,5012.790800,N,00806.879600,W,0.5,3.0,010611,,A*6A`. The letter is the mode.
+    rmc_no_variation_hemisphere,
+    /// GGA of 13 fields, the differential station ID (the 14th) left out: the Saab R4's
+    /// `$GPGGA,130711,5012.790800,N,00806.879600,W,2,,,,,,,*6A`. The station is absent.
+    gga_13_fields,
+};
+inline constexpr std::size_t short_form_count = 2;
+
+/// "rmc_no_variation_hemisphere", "gga_13_fields" (the enumerator's name).
+std::string_view name(ShortForm form) noexcept;
+/// The form in a few words, for reports.
+std::string_view describe(ShortForm form) noexcept;
+
+// ---------------------------------------------------------------------------------------------------
 // Parsing
 
 struct ParserOptions {
@@ -269,7 +307,14 @@ struct ParserOptions {
     bool require_checksum = true;
     /// The longest line accepted, counted as the standard counts it: from '$' through CR LF, whether
     /// or not the line came with them (so 82 allows 80 characters before the line end). 0 = no limit.
-    std::size_t max_length = 82;
+    /// The default is twice the standard's 82 (default_max_length): receivers with extra precision
+    /// exceed 82 (the SkyTraq PX1172RH's GGA is 94, its PSTI 105; gpsd allows 130 after a 119-character
+    /// sentence seen in the field), while a run-on line of noise is still refused early.
+    /// standard_max_length (82) is the strict limit (`binnacle nmea --strict-length`).
+    std::size_t max_length = default_max_length;
+
+    static constexpr std::size_t standard_max_length = 82;
+    static constexpr std::size_t default_max_length = 2 * standard_max_length;
 };
 
 /// A parsed sentence, or why the line was refused.
@@ -284,6 +329,13 @@ public:
     explicit operator bool() const noexcept { return ok_; }
     /// Why the line was refused; only meaningful when !ok().
     Reason reason() const noexcept { return reason_; }
+    /// The short form the sentence came in, when it is one of them (only when ok()).
+    std::optional<ShortForm> short_form() const noexcept {
+        if (!ok_ || short_form_ == kStandard) return std::nullopt;
+        return static_cast<ShortForm>(short_form_);
+    }
+    /// The sentence was longer than the standard's 82 characters (counted with CR LF; only when ok()).
+    bool over_82() const noexcept { return ok_ && over_82_; }
     /// The sentence; only meaningful when ok().
     const Sentence& sentence() const noexcept { return sentence_; }
     SentenceType type() const noexcept { return type_of(sentence_); }
@@ -295,28 +347,40 @@ public:
 
 private:
     friend ParseResult parse_sentence(std::string_view line, const ParserOptions& options) noexcept;
+    static constexpr std::uint8_t kStandard = 0xFF;
     Sentence sentence_;
     Reason reason_ = Reason::empty;
     bool ok_ = true;
+    bool over_82_ = false;
+    std::uint8_t short_form_ = kStandard;
 };
 
 /// Parses one line. The line may end with LF, CR LF or nothing. Never throws, never allocates.
 ParseResult parse_sentence(std::string_view line, const ParserOptions& options = {}) noexcept;
 
 /// Lines seen, sentences parsed by type, lines refused by reason. Every line counted is in exactly one
-/// of `parsed` or `refused`: lines == parsed_total() + refused_total().
+/// of `parsed` or `refused`: lines == parsed_total() + refused_total(). Of the sentences parsed, those in
+/// a short form are also counted by form in `lenient`, and those longer than the standard's 82
+/// characters in `over_82`.
 struct ParseStats {
     std::uint64_t lines = 0;
     std::array<std::uint64_t, sentence_type_count> parsed{};
     std::array<std::uint64_t, reason_count> refused{};
+    std::array<std::uint64_t, short_form_count> lenient{};
+    std::uint64_t over_82 = 0;
 
     void count(const ParseResult& result) noexcept {
         ++lines;
-        if (result.ok())
+        if (result.ok()) {
             ++parsed[static_cast<std::size_t>(result.type())];
-        else
+            if (const auto form = result.short_form()) ++lenient[static_cast<std::size_t>(*form)];
+            over_82 += result.over_82() ? 1U : 0U;
+        } else {
             ++refused[static_cast<std::size_t>(result.reason())];
+        }
     }
+    std::uint64_t lenient_count(ShortForm f) const noexcept { return lenient[static_cast<std::size_t>(f)]; }
+    std::uint64_t lenient_total() const noexcept;
     std::uint64_t parsed_count(SentenceType t) const noexcept { return parsed[static_cast<std::size_t>(t)]; }
     std::uint64_t refused_count(Reason r) const noexcept { return refused[static_cast<std::size_t>(r)]; }
     std::uint64_t parsed_total() const noexcept;

@@ -12,7 +12,10 @@
 //                                               (or milliseconds when above 10¹¹)
 //     2026-06-01T12:00:00.100Z,NMEA0183,,"$HCHDG,…"   OpenCPN's VDR plugin CSV (header
 //                                               "timestamp,type,id,message", the message quoted)
-// and a plain line starts with '$' or '!'.
+// and a plain line starts with '$' or '!'. These four are the only prefixes recognised: any other text
+// before the '$' or '!' (a '#' comment, prose, a time of day alone, leading spaces) leaves the whole line
+// as the sentence, which the parser refuses as no_start, so a comment that quotes a sentence
+// ("# example from the manual: $HCHDG,101.1,,,7.1,W*3C") is never read as one.
 //
 // Nothing here is fatal for a bad line: a line longer than the limit is cut off at the limit, counted and
 // skipped to its end; bytes that are not lines (binary noise) reach the parser, which counts them. A
@@ -91,13 +94,14 @@ std::string to_string(TimestampFormat format);
 
 struct TimestampedLine {
     std::optional<double> time_s;  ///< seconds since the Unix epoch (UTC), when the line carries one
-    std::string_view sentence;     ///< from its '$' or '!' (or the whole line when nothing was recognised)
+    std::string_view sentence;     ///< after the time stamp (the whole line when none was recognised)
     TimestampFormat format = TimestampFormat::none;
     bool header = false;           ///< the VDR CSV header line ("timestamp,type,id,message"): no sentence
 };
 
-/// Splits a logged line into its time stamp and the sentence. Never throws, never allocates: an
-/// unrecognised prefix leaves time_s empty and the sentence from the first '$' or '!' (or the line).
+/// Splits a logged line into its time stamp and the sentence. Never throws, never allocates: a line
+/// without a recognised prefix (above) leaves time_s empty and the whole line as the sentence — never the
+/// text from a '$' or '!' further on.
 /// A quoted VDR message may hold "" for a quote; NMEA sentences do not, so the view ends at the closing
 /// quote.
 TimestampedLine split_timestamp(std::string_view line) noexcept;
