@@ -460,7 +460,7 @@ Runner add_nmea(CLI::App& app) {
     describe(*cmd,
              "  binnacle nmea voyage.nmea.gz --coefficients 0.3,1.0,-1.1,1.3,0.4 --lambda 0.92\n"
              "  binnacle nmea voyage.nmea --record ~/.local/share/binnacle/record.db --json   # its one vessel\n"
-             "  binnacle nmea bridge.nmea --coefficients 0.3,1.0,-1.1,1.3,0.4 --lambda 0.92 --strict-length\n"
+             "  binnacle nmea bridge.nmea --coefficients 0.3,1.0,-1.1,1.3,0.4 --lambda 0.92 --strict-length   # 82 characters at most\n"
              "  binnacle nmea udp://:10110 --vessel 9074729 --output udp://192.168.1.255:10111 --report-every 600\n"
              "  binnacle simulate --nmea examples/voyage.json | binnacle nmea - --coefficients 0.3,1.0,-1.1,1.3,0.4 "
              "--lambda 0.92 --json\n"
