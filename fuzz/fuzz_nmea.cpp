@@ -108,7 +108,8 @@ void check_sentence(const Sentence& sentence) {
         sentence);
 }
 
-constexpr ParserOptions kOptions[] = {{}, {.require_checksum = false}, {.max_length = 0}};
+constexpr ParserOptions kOptions[] = {{}, {.require_checksum = false}, {.max_length = 0},
+                                      {.max_length = ParserOptions::standard_max_length}};
 
 /// Parses one line under `options` twice and checks the answer.
 void check_line(std::string_view line, const ParserOptions& options) {
@@ -119,7 +120,13 @@ void check_line(std::string_view line, const ParserOptions& options) {
         require(static_cast<std::size_t>(r.reason()) < reason_count);
         require(again.reason() == r.reason());
         require(!name(r.reason()).empty() && !describe(r.reason()).empty());
+        require(!r.short_form() && !r.over_82());
         return;
+    }
+    require(r.short_form() == again.short_form() && r.over_82() == again.over_82());
+    if (const auto form = r.short_form()) {
+        require(static_cast<std::size_t>(*form) < short_form_count);
+        require(r.type() == SentenceType::rmc || r.type() == SentenceType::gga);
     }
     require(r.type() == again.type());
     std::string_view body = line;
@@ -127,6 +134,7 @@ void check_line(std::string_view line, const ParserOptions& options) {
     if (!body.empty() && body.back() == '\r') body.remove_suffix(1);
     require(!body.empty() && (body[0] == '$' || body[0] == '!'));
     require(options.max_length == 0 || body.size() + 2 <= options.max_length);
+    require(r.over_82() == (body.size() + 2 > ParserOptions::standard_max_length));
     require(static_cast<std::size_t>(r.type()) < sentence_type_count);
     check_sentence(r.sentence());
 }
