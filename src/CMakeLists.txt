@@ -34,7 +34,7 @@ endfunction()
 # GeoPosition).
 binnacle_subsystem(core
   SOURCES error.cpp angle.cpp calendar.cpp coefficients.cpp least_squares.cpp model.cpp analysis.cpp table.cpp
-          conversion.cpp swing_csv.cpp json_input.cpp analysis_file.cpp coefficient_list.cpp
+          conversion.cpp swing_csv.cpp json_input.cpp analysis_file.cpp coefficient_list.cpp text.cpp
   LINK PUBLIC fmt::fmt nlohmann_json::nlohmann_json PRIVATE Eigen3::Eigen)
 
 # The operating system's I/O the rest shares: the atomic file write (temporary file, fsync, rename) and the

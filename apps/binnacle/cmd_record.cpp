@@ -10,12 +10,17 @@
 #include "binnacle/record/entries.hpp"
 #include "binnacle/record/record.hpp"
 #include "binnacle/core/swing_csv.hpp"
+#include "binnacle/core/text.hpp"
 #include "commands.hpp"
 #include "corrector_input.hpp"
 #include "report.hpp"
 #include "single_course_inputs.hpp"
 
 namespace binnacle::cli {
+
+// Record text in the text listings goes through quote_input (core/text.hpp): a name holding a bidirectional
+// control or an escape sequence (from an older record, or written by another program) is never printed raw.
+// The JSON output keeps the stored text exactly (JSON escapes the control characters itself).
 
 using json = nlohmann::ordered_json;
 
@@ -82,7 +87,7 @@ Runner add_vessel(CLI::App& app) {
             tx.commit();
             const Vessel stored = r.find_vessel("#" + std::to_string(id));
             write_output("", o->json ? vessel_json(stored).dump(2) + "\n"
-                                     : fmt::format("added vessel #{} \"{}\"{} to {}\n", id, stored.name,
+                                     : fmt::format("added vessel #{} \"{}\"{} to {}\n", id, quote_input(stored.name),
                                                    stored.imo.empty() ? "" : " IMO " + stored.imo, path));
             return exit_ok;
         }
@@ -96,8 +101,8 @@ Runner add_vessel(CLI::App& app) {
             } else {
                 std::string t = vs.empty() ? fmt::format("no vessels in {} yet (binnacle vessel add)\n", path) : "";
                 for (const auto& v : vs)
-                    t += fmt::format("#{:<4} {:<30} {:<12} {}\n", v.id, v.name, v.imo.empty() ? "-" : "IMO " + v.imo,
-                                     v.call_sign);
+                    t += fmt::format("#{:<4} {:<30} {:<12} {}\n", v.id, quote_input(v.name), v.imo.empty() ? "-" : "IMO " + v.imo,
+                                     quote_input(v.call_sign));
                 write_output("", t);
             }
             return exit_ok;
@@ -112,14 +117,14 @@ Runner add_vessel(CLI::App& app) {
             j["compasses"] = a;
             write_output("", j.dump(2) + "\n");
         } else {
-            std::string t = fmt::format("#{} {}{}{}\n", v.id, v.name, v.imo.empty() ? "" : ", IMO " + v.imo,
-                                        v.call_sign.empty() ? "" : ", call sign " + v.call_sign);
-            if (!v.note.empty()) t += "  " + v.note + "\n";
+            std::string t = fmt::format("#{} {}{}{}\n", v.id, quote_input(v.name), v.imo.empty() ? "" : ", IMO " + v.imo,
+                                        v.call_sign.empty() ? "" : ", call sign " + quote_input(v.call_sign));
+            if (!v.note.empty()) t += "  " + quote_input(v.note) + "\n";
             if (cs.empty()) t += "  no compasses yet (binnacle compass add)\n";
             for (const auto& c : cs)
-                t += fmt::format("  compass #{} \"{}\" ({}){}{}{}\n", c.id, c.name, to_string(c.role),
-                                 c.make.empty() ? "" : ", " + c.make, c.serial.empty() ? "" : ", s/n " + c.serial,
-                                 c.position.empty() ? "" : ", " + c.position);
+                t += fmt::format("  compass #{} \"{}\" ({}){}{}{}\n", c.id, quote_input(c.name), to_string(c.role),
+                                 c.make.empty() ? "" : ", " + quote_input(c.make), c.serial.empty() ? "" : ", s/n " + quote_input(c.serial),
+                                 c.position.empty() ? "" : ", " + quote_input(c.position));
             write_output("", t);
         }
         return exit_ok;
@@ -167,7 +172,7 @@ Runner add_compass_cmd(CLI::App& app) {
             c.id = r.add_compass(c);
             tx.commit();
             write_output("", o->json ? compass_json(c).dump(2) + "\n"
-                                     : fmt::format("added compass #{} \"{}\" ({}) to {}\n", c.id, c.name, o->role, v.name));
+                                     : fmt::format("added compass #{} \"{}\" ({}) to {}\n", c.id, quote_input(c.name), o->role, quote_input(v.name)));
             return exit_ok;
         }
         const Record r(path, Record::Mode::read_only);
@@ -180,7 +185,8 @@ Runner add_compass_cmd(CLI::App& app) {
         } else {
             std::string t = cs.empty() ? "no compasses yet (binnacle compass add)\n" : "";
             for (const auto& c : cs)
-                t += fmt::format("#{:<4} {:<20} {:<9} {} {}\n", c.id, c.name, to_string(c.role), c.make, c.position);
+                t += fmt::format("#{:<4} {:<20} {:<9} {} {}\n", c.id, quote_input(c.name), to_string(c.role), quote_input(c.make),
+                                 quote_input(c.position));
             write_output("", t);
         }
         return exit_ok;
@@ -267,7 +273,7 @@ Runner add_swing(CLI::App& app) {
         } else {
             std::string t = fmt::format("stored full adjustment #{} of {} / {} ({}): A {}°, B {}°, C {}°, D {}°, E {}°, "
                                         "lambda {}, residual RMS {:.2f}°\n",
-                                        id, v.name, cp.name, a.date, format_number(a.A, 2, true),
+                                        id, quote_input(v.name), quote_input(cp.name), a.date, format_number(a.A, 2, true),
                                         format_number(a.B, 2, true), format_number(a.C, 2, true),
                                         format_number(a.D, 2, true), format_number(a.E, 2, true),
                                         opt_text(a.lambda, 4), a.residual_rms);
@@ -300,7 +306,7 @@ Runner add_history(CLI::App& app) {
         if (o->compass.empty()) cs = r.compasses(v.id);
         else cs.push_back(r.find_compass(v.id, o->compass));
         json jc = json::array();
-        std::string t = fmt::format("{}{}\n", v.name, v.imo.empty() ? "" : " (IMO " + v.imo + ")");
+        std::string t = fmt::format("{}{}\n", quote_input(v.name), v.imo.empty() ? "" : " (IMO " + v.imo + ")");
         for (const auto& c : cs) {
             struct Event {
                 json j;
@@ -317,11 +323,11 @@ Runner add_history(CLI::App& app) {
                 adjustment_ev.push_back({j,
                               fmt::format("  {}  full adjustment #{}{}: A {}° B {}° C {}° D {}° E {}°, lambda {}, "
                                           "{} observations, RMS {:.2f}°{}\n",
-                                          a.date, a.id, a.place.empty() ? "" : " at " + a.place,
+                                          a.date, a.id, a.place.empty() ? "" : " at " + quote_input(a.place),
                                           format_number(a.A, 2, true), format_number(a.B, 2, true),
                                           format_number(a.C, 2, true), format_number(a.D, 2, true),
                                           format_number(a.E, 2, true), opt_text(a.lambda, 4), a.observations.size(),
-                                          a.residual_rms, a.adjuster.empty() ? "" : ", by " + a.adjuster)});
+                                          a.residual_rms, a.adjuster.empty() ? "" : ", by " + quote_input(a.adjuster))});
             }
             for (const auto& a : history.actualizations) {
                 json j = {{"type", "actualization"}, {"id", a.id}, {"uid", a.uid}, {"adjustment_uid", a.adjustment_uid},
@@ -338,10 +344,10 @@ Runner add_history(CLI::App& app) {
                                           format_number(a.dB, 2, true), format_number(a.dC, 2, true),
                                           format_course(Course::from_degrees(a.target_reading)),
                                           a.m_dB ? fmt::format(", m {:.2f}°/{:.2f}°", *a.m_dB, a.m_dC.value_or(0)) : "",
-                                          a.observer.empty() ? "" : ", by " + a.observer)});
+                                          a.observer.empty() ? "" : ", by " + quote_input(a.observer))});
             }
             json h = json::array();
-            t += fmt::format(" compass \"{}\" ({})\n", c.name, to_string(c.role));
+            t += fmt::format(" compass \"{}\" ({})\n", quote_input(c.name), to_string(c.role));
             if (history.events.empty()) t += "  nothing recorded yet\n";
             for (const HistoryEvent& k : history.events) {
                 const Event& e = (k.kind == HistoryEvent::Kind::adjustment ? adjustment_ev : actualization_ev)[k.index];
@@ -453,10 +459,10 @@ Runner add_status(CLI::App& app) {
                                  .dump(2) + "\n");
             return exit_ok;
         }
-        std::string t = fmt::format("{} — status on {}\n", v.name, iso_date_from_days(so.today_days));
+        std::string t = fmt::format("{} — status on {}\n", quote_input(v.name), iso_date_from_days(so.today_days));
         if (st.empty()) t += "  no compasses yet (binnacle compass add)\n";
         for (const auto& s : st) {
-            t += fmt::format(" compass \"{}\" ({}): {}", s.compass.name, to_string(s.compass.role), s.state);
+            t += fmt::format(" compass \"{}\" ({}): {}", quote_input(s.compass.name), to_string(s.compass.role), s.state);
             if (!s.valid_until.empty()) t += fmt::format(", table good until {}", s.valid_until);
             t += "\n";
             if (s.last_adjustment)

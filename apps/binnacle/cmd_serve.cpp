@@ -19,6 +19,7 @@
 #include <fmt/format.h>
 #include <httplib.h>
 
+#include "binnacle/core/text.hpp"
 #include "binnacle/record/record.hpp"
 #include "binnacle/version.hpp"
 #include "commands.hpp"
@@ -227,8 +228,9 @@ int run_serve(const ServeOptions& o) {
     });
     if (!o.quiet)
         server.set_logger([](const httplib::Request& req, const httplib::Response& res) {
-            std::fprintf(stderr, "%s %s %s %d\n", req.remote_addr.c_str(), req.method.c_str(), req.path.c_str(),
-                         res.status);
+            // The method and the path are the client's bytes: escaped, never written raw to a terminal.
+            std::fprintf(stderr, "%s %s %s %d\n", req.remote_addr.c_str(), quote_input(req.method).c_str(),
+                         quote_input(req.path).c_str(), res.status);
         });
 
     int port = o.port;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "binnacle/core/error.hpp"
+#include "binnacle/core/text.hpp"
 #include "binnacle/version.hpp"
 #include "command_table.hpp"
 #include "commands.hpp"
@@ -65,8 +66,8 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        // One line, like every other bad input.
-        std::cerr << "binnacle: " << e.what() << " (see binnacle --help)\n";
+        // One line, like every other bad input; CLI11 quotes the argument as given, so it is escaped.
+        std::cerr << "binnacle: " << binnacle::quote_input(e.what()) << " (see binnacle --help)\n";
         return exit_bad_input;
     }
     try {
@@ -74,13 +75,14 @@ int main(int argc, char** argv) {
             if (sub->parsed()) return run();
         return exit_failure;
     } catch (const binnacle::InputError& e) {
-        std::cerr << "binnacle: " << e.what() << '\n';
+        std::cerr << "binnacle: " << e.what() << '\n';  // escaped by InputError itself
         return exit_bad_input;
     } catch (const binnacle::DomainError& e) {
-        std::cerr << "binnacle: " << e.what() << '\n';
+        std::cerr << "binnacle: " << binnacle::quote_input(e.what()) << '\n';
         return exit_bad_input;
     } catch (const std::exception& e) {
-        std::cerr << "binnacle: " << e.what() << '\n';
+        // Any other message may quote a file name or a system's text: escaped like input.
+        std::cerr << "binnacle: " << binnacle::quote_input(e.what()) << '\n';
         return exit_failure;
     }
 }

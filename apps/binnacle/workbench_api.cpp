@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "binnacle/core/text.hpp"
 #include "option_table.hpp"
 
 namespace binnacle::cli {
@@ -249,7 +250,8 @@ json options_from_query(const std::vector<std::pair<std::string, std::string>>& 
 }
 
 ApiReply error_reply(int status, const std::string& message, std::optional<int> exit_code) {
-    nlohmann::ordered_json j = {{"ok", false}, {"error", message}};
+    // The message may quote the request (a key, a Host, a path): shown escaped, like every message.
+    nlohmann::ordered_json j = {{"ok", false}, {"error", quote_input(message)}};
     if (exit_code) j["exit"] = *exit_code;
     return {status, "application/json", dump(j)};
 }

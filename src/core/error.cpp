@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "binnacle/core/text.hpp"
+
 namespace binnacle {
 namespace {
 std::string compose(const std::string& reason, const std::string& source, long line, const std::string& field) {
@@ -16,11 +18,11 @@ std::string compose(const std::string& reason, const std::string& source, long l
 }  // namespace
 
 InputError::InputError(std::string reason, std::string source, long line, std::string field)
-    : std::runtime_error(compose(reason, source, line, field)),
-      reason_(std::move(reason)),
-      source_(std::move(source)),
+    : std::runtime_error(compose(quote_input(reason), quote_input(source), line, quote_input(field))),
+      reason_(quote_input(reason)),
+      source_(quote_input(source)),
       line_(line),
-      field_(std::move(field)) {}
+      field_(quote_input(field)) {}
 
 InputError InputError::with_context(const std::string& source, long line, const std::string& field) const {
     return InputError(reason_, source_.empty() ? source : source_, line_ > 0 ? line_ : line,

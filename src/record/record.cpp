@@ -19,6 +19,7 @@
 
 #include "binnacle/core/calendar.hpp"
 #include "binnacle/core/error.hpp"
+#include "binnacle/core/text.hpp"
 #include "binnacle/version.hpp"
 #include "record_schema.hpp"
 #include "sqlite.hpp"
@@ -117,43 +118,17 @@ std::string new_uid() {
     return fmt::format("{:016x}{:016x}", u(rd), u(rd));
 }
 
-/// Text checks shared by every stored string: valid UTF-8, no NUL or other control characters except tab
-/// and newline (in notes), at most `max` bytes.
+/// Text checks shared by every stored string: valid UTF-8, no NUL or other control character except tab
+/// and newline (in notes), no bidirectional control (it would show the text in another order than the one
+/// stored: a name that lies), at most `max` bytes. The message shows the character escaped.
 void check_text(const std::string& s, const char* field, std::size_t max, bool multiline) {
     if (s.size() > max)
         throw InputError(fmt::format("{} bytes is too long (at most {})", s.size(), max), {}, 0, field);
-    std::size_t i = 0;
-    while (i < s.size()) {
-        const auto c = static_cast<unsigned char>(s[i]);
-        if (c < 0x20 || c == 0x7F) {
-            if (!(multiline && (c == '\n' || c == '\t')))
-                throw InputError(c == 0 ? "contains a NUL character" : "contains a control character", {}, 0, field);
-            ++i;
-            continue;
-        }
-        if (c < 0x80) {
-            ++i;
-            continue;
-        }
-        int n = 0;
-        unsigned cp = 0;
-        if ((c & 0xE0) == 0xC0) n = 1, cp = c & 0x1F;
-        else if ((c & 0xF0) == 0xE0) n = 2, cp = c & 0x0F;
-        else if ((c & 0xF8) == 0xF0) n = 3, cp = c & 0x07;
-        else throw InputError("is not valid UTF-8", {}, 0, field);
-        if (i + static_cast<std::size_t>(n) >= s.size())
-            throw InputError("is not valid UTF-8 (cut short)", {}, 0, field);
-        for (int k = 1; k <= n; ++k) {
-            const auto cc = static_cast<unsigned char>(s[i + static_cast<std::size_t>(k)]);
-            if ((cc & 0xC0) != 0x80) throw InputError("is not valid UTF-8", {}, 0, field);
-            cp = (cp << 6) | (cc & 0x3F);
-        }
-        if ((n == 1 && cp < 0x80) || (n == 2 && cp < 0x800) || (n == 3 && cp < 0x10000) || cp > 0x10FFFF ||
-            (cp >= 0xD800 && cp <= 0xDFFF))
-            throw InputError("is not valid UTF-8 (overlong or surrogate)", {}, 0, field);
-        if (cp >= 0x80 && cp <= 0x9F) throw InputError("contains a control character (C1)", {}, 0, field);
-        i += static_cast<std::size_t>(n) + 1;
-    }
+    const auto bad = find_unsafe_character(s, multiline);
+    if (!bad) return;
+    std::string why = fmt::format("contains {} ({}) at byte {}", bad->kind, bad->escape, bad->offset + 1);
+    if (bad->kind == "a bidirectional control") why += ": it would show the text in another order than the one stored";
+    throw InputError(why, {}, 0, field);
 }
 constexpr std::size_t max_name = 200, max_text = 65536;
 

@@ -3,44 +3,23 @@
 
 #include <cstdint>
 
+#include "binnacle/core/text.hpp"
+
 namespace binnacle::card_detail {
 
 /// The text as valid UTF-8 with no control characters: an invalid byte becomes U+FFFD, a control
-/// character (C0, DEL, C1, tab, newline) a space.
+/// character (C0, DEL, C1, tab, newline) a space, and a bidirectional control its visible escape
+/// ("\u202e", as quote_input shows it), so that the card never shows a name in another order than stored.
 std::string clean_utf8(const std::string& s) {
     std::string out;
     out.reserve(s.size());
-    const auto* p = reinterpret_cast<const unsigned char*>(s.data());
-    const std::size_t n = s.size();
-    std::size_t i = 0;
-    while (i < n) {
-        const unsigned char b = p[i];
-        if (b < 0x80) {
-            out += (b < 0x20 || b == 0x7F) ? ' ' : static_cast<char>(b);
-            ++i;
-            continue;
-        }
-        std::size_t len = 0;
-        std::uint32_t cp = 0;
-        if (b >= 0xC2 && b <= 0xDF) len = 2, cp = b & 0x1Fu;
-        else if (b >= 0xE0 && b <= 0xEF) len = 3, cp = b & 0x0Fu;
-        else if (b >= 0xF0 && b <= 0xF4) len = 4, cp = b & 0x07u;
-        bool ok = len > 0 && i + len <= n;
-        for (std::size_t k = 1; ok && k < len; ++k) {
-            if ((p[i + k] & 0xC0u) != 0x80u) ok = false;
-            else cp = (cp << 6) | (p[i + k] & 0x3Fu);
-        }
-        if (ok && ((len == 3 && cp < 0x800) || (len == 4 && (cp < 0x10000 || cp > 0x10FFFF)) ||
-                   (cp >= 0xD800 && cp <= 0xDFFF)))
-            ok = false;
-        if (!ok) {
-            out += "\xEF\xBF\xBD";
-            ++i;
-            continue;
-        }
-        if (cp >= 0x80 && cp <= 0x9F) out += ' ';
-        else out.append(s, i, len);
-        i += len;
+    for (std::size_t i = 0; i < s.size();) {
+        const Utf8Char u = decode_utf8(s, i);
+        if (!u.valid) out += "\xEF\xBF\xBD";
+        else if (is_control_character(u.code_point)) out += ' ';
+        else if (is_bidi_control(u.code_point)) out += quote_input(std::string_view(s).substr(i, u.length));
+        else out.append(s, i, u.length);
+        i += u.length;
     }
     return out;
 }

@@ -9,7 +9,7 @@
 namespace binnacle::card_detail {
 
 /// The text as valid UTF-8 with no control characters: an invalid byte becomes U+FFFD, a control
-/// character (C0, DEL, C1, tab, newline) a space.
+/// character (C0, DEL, C1, tab, newline) a space, a bidirectional control its escape ("\u202e").
 std::string clean_utf8(const std::string& s);
 
 /// Byte offsets where the code points of valid UTF-8 start, and the end.

@@ -666,6 +666,13 @@ TEST_F(CardApi, FromTheRecordAndEveryFormat) {
     const RunResult lint = run_process({"/usr/bin/xmllint", "--noout", (dir() / "odd.svg").string()}, dir(), std::nullopt);
     EXPECT_EQ(lint.exit_code, 0) << lint.describe();
     EXPECT_FALSE(render_card(odd, CardFormat::pdf, Paper::a4).empty());
+    // A bidirectional control (stored by an older record or another program) is shown as its escape:
+    // the card never prints the name in another order than the one stored.
+    DeviationCard bidi = card;
+    bidi.vessel.name = "Exa\xE2\x80\xAEmple";
+    const std::string bsvg = render_card(bidi, CardFormat::svg, Paper::a4);
+    EXPECT_NE(bsvg.find("Exa\\u202emple"), std::string::npos);
+    EXPECT_EQ(bsvg.find("\xE2\x80\xAE"), std::string::npos);
 }
 
 }  // namespace
