@@ -20,7 +20,8 @@ namespace binnacle::cli {
 
 // Record text in the text listings goes through quote_input (core/text.hpp): a name holding a bidirectional
 // control or an escape sequence (from an older record, or written by another program) is never printed raw.
-// The JSON output keeps the stored text exactly (JSON escapes the control characters itself).
+// The JSON output keeps the stored text exactly (JSON escapes the control characters itself); a byte that
+// is not UTF-8 (which the record refuses, but another program may have stored) becomes U+FFFD there.
 
 using json = nlohmann::ordered_json;
 
@@ -86,7 +87,7 @@ Runner add_vessel(CLI::App& app) {
             const auto id = r.add_vessel(v);
             tx.commit();
             const Vessel stored = r.find_vessel("#" + std::to_string(id));
-            write_output("", o->json ? vessel_json(stored).dump(2) + "\n"
+            write_output("", o->json ? vessel_json(stored).dump(2, ' ', false, json::error_handler_t::replace) + "\n"
                                      : fmt::format("added vessel #{} \"{}\"{} to {}\n", id, quote_input(stored.name),
                                                    stored.imo.empty() ? "" : " IMO " + stored.imo, path));
             return exit_ok;
@@ -97,7 +98,7 @@ Runner add_vessel(CLI::App& app) {
             if (o->json) {
                 json a = json::array();
                 for (const auto& v : vs) a.push_back(vessel_json(v));
-                write_output("", a.dump(2) + "\n");
+                write_output("", a.dump(2, ' ', false, json::error_handler_t::replace) + "\n");
             } else {
                 std::string t = vs.empty() ? fmt::format("no vessels in {} yet (binnacle vessel add)\n", path) : "";
                 for (const auto& v : vs)
@@ -115,7 +116,7 @@ Runner add_vessel(CLI::App& app) {
             json a = json::array();
             for (const auto& c : cs) a.push_back(compass_json(c));
             j["compasses"] = a;
-            write_output("", j.dump(2) + "\n");
+            write_output("", j.dump(2, ' ', false, json::error_handler_t::replace) + "\n");
         } else {
             std::string t = fmt::format("#{} {}{}{}\n", v.id, quote_input(v.name), v.imo.empty() ? "" : ", IMO " + v.imo,
                                         v.call_sign.empty() ? "" : ", call sign " + quote_input(v.call_sign));
@@ -171,7 +172,7 @@ Runner add_compass_cmd(CLI::App& app) {
             c.make = o->make, c.serial = o->serial, c.position = o->position;
             c.id = r.add_compass(c);
             tx.commit();
-            write_output("", o->json ? compass_json(c).dump(2) + "\n"
+            write_output("", o->json ? compass_json(c).dump(2, ' ', false, json::error_handler_t::replace) + "\n"
                                      : fmt::format("added compass #{} \"{}\" ({}) to {}\n", c.id, quote_input(c.name), o->role, quote_input(v.name)));
             return exit_ok;
         }
@@ -181,7 +182,7 @@ Runner add_compass_cmd(CLI::App& app) {
         if (o->json) {
             json a = json::array();
             for (const auto& c : cs) a.push_back(compass_json(c));
-            write_output("", a.dump(2) + "\n");
+            write_output("", a.dump(2, ' ', false, json::error_handler_t::replace) + "\n");
         } else {
             std::string t = cs.empty() ? "no compasses yet (binnacle compass add)\n" : "";
             for (const auto& c : cs)
@@ -269,7 +270,7 @@ Runner add_swing(CLI::App& app) {
             write_output("", json({{"adjustment_id", id}, {"vessel", v.name}, {"compass", cp.name}, {"date", a.date},
                                    {"coefficients", to_json(c)}, {"lambda", optnum(a.lambda)},
                                    {"residual_rms", a.residual_rms}, {"warnings", an.warnings}})
-                                 .dump(2) + "\n");
+                                 .dump(2, ' ', false, json::error_handler_t::replace) + "\n");
         } else {
             std::string t = fmt::format("stored full adjustment #{} of {} / {} ({}): A {}°, B {}°, C {}°, D {}°, E {}°, "
                                         "lambda {}, residual RMS {:.2f}°\n",
@@ -360,7 +361,7 @@ Runner add_history(CLI::App& app) {
         }
         if (o->json) {
             json j = {{"vessel", vessel_json(v)}, {"compasses", jc}};
-            write_output("", j.dump(2) + "\n");
+            write_output("", j.dump(2, ' ', false, json::error_handler_t::replace) + "\n");
         } else {
             write_output("", t);
         }
@@ -456,7 +457,7 @@ Runner add_status(CLI::App& app) {
                 a.push_back(j);
             }
             write_output("", json({{"vessel", vessel_json(v)}, {"date", iso_date_from_days(so.today_days)}, {"compasses", a}})
-                                 .dump(2) + "\n");
+                                 .dump(2, ' ', false, json::error_handler_t::replace) + "\n");
             return exit_ok;
         }
         std::string t = fmt::format("{} — status on {}\n", quote_input(v.name), iso_date_from_days(so.today_days));

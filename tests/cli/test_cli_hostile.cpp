@@ -2,6 +2,8 @@
 //   * exit status 2 (not a crash: no signal, no status ≥ 128, no sanitizer report);
 //   * exactly one line on stderr, starting "binnacle: ", naming the input and, where the input has lines,
 //     the line number and the field;
+//   * the line holds no raw control character, bidirectional control or byte that is not UTF-8 (input it
+//     quotes is shown escaped: \x1b, \u202e, \xff);
 //   * nothing on stdout (no JSON);
 //   * with -o out.csv nothing is written: a missing out.csv stays missing, an existing one unchanged, and
 //     no temporary file is left in the directory.
@@ -210,7 +212,55 @@ std::vector<Hostile> cases() {
     add(make("ShipDirectory", {}, {"adir"}, {"simulate", "--ship", "adir"}, {}, {"adir"}));
     add(make("ShipAndCoefficientsBoth", {}, {}, {"simulate", "--ship", ship_path(), "--coefficients", "1,2,3,4,5"}, {},
          {"--coefficients"}));
+
+    // ---- input quoted in the message: shown escaped (issue 15, item 7) -------------------------------
+    // The escapes expected are written out by hand (docs/architecture.md, "Text from outside").
+    add(make("EscapeSequenceInHeader",
+         {{"esc.csv", text("compass_course,deviation,\x1b[31mred\x1b[0m\n0,1,2\n")}}, {},
+         {"analyze", "esc.csv", "--json"}, {}, {"esc.csv:1", "\"\\x1b[31mred\\x1b[0m\""}));
+    add(make("LoneFFByteInHeader", {{"ff.csv", text("compass_course,deviation,x\xFFy\n0,1,2\n")}}, {},
+         {"analyze", "ff.csv", "--json"}, {}, {"ff.csv:1", "\"x\\xffy\""}));
+    add(make("BidiOverrideInHeader",
+         {{"rlo.csv", text("compass_course,deviation,ab\xE2\x80\xAE" "cd\n0,1,2\n")}}, {},
+         {"analyze", "rlo.csv", "--json"}, {}, {"rlo.csv:1", "\"ab\\u202ecd\""}));
+    add(make("C1ControlInHeader", {{"c1.csv", text("compass_course,deviation,\xC2\x9B" "2J\n0,1,2\n")}}, {},
+         {"analyze", "c1.csv", "--json"}, {}, {"c1.csv:1", "\\u009b2J"}));
+    add(make("EscapeSequenceInDeviation", {{"d.csv", text("compass_course,deviation\n0,1\x1b]0;owned\x07\n")}}, {},
+         {"analyze", "d.csv", "--json"}, {}, {"d.csv:2", "'deviation'", "1\\x1b]0;owned\\x07"}));
+    add(make("EscapeSequenceInFileName", {}, {}, {"analyze", "no\x1b[2Jsuch.csv", "--json"}, {},
+         {"no\\x1b[2Jsuch.csv"}));
+    add(make("BidiIsolateInJsonKey", {{"ship.json", text("{\"a\": -0.1, \"X\xE2\x81\xA6\": 1}")}}, {},
+         {"simulate", "--ship", "ship.json"}, {}, {"ship.json", "field 'X\\u2066'"}));
+    add(make("EscapeSequenceInCoefficients", {}, {}, {"table", "--coefficients", "0.5,\x1b[2J,-4,2,0.3", "--json"}, {},
+         {"--coefficients", "\\x1b[2J"}));
+    add(make("EscapeSequenceInUnknownOption", {}, {}, {"table", "--st\x1b[2Jep", "5"}, {}, {"--st\\x1b[2Jep"}));
+    add(make("InvalidUtf8InOptionValue", {}, {}, {"table", "--step", "1\xC3"}, {}, {"1\\xc3"}));
     return c;
+}
+
+/// What is unsafe in a message on a terminal, found by the test's own rules (not by the code under test):
+/// a C0 control but the final newline, DEL, a byte that is not UTF-8 (checked by lead and continuation
+/// bytes only: every case here is caught by that), a C1 control as UTF-8 (C2 80–C2 9F), a bidirectional
+/// control (D8 9C; E2 80 8E/8F; E2 80 AA–AE; E2 81 A6–A9). Empty when none.
+std::string unsafe_in(const std::string& err) {
+    const auto* b = reinterpret_cast<const unsigned char*>(err.data());
+    const std::size_t n = err.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        const unsigned c = b[i];
+        if ((c < 0x20 && !(c == '\n' && i + 1 == n)) || c == 0x7F) return "a raw control byte at " + std::to_string(i);
+        if (c < 0x80) continue;
+        const std::size_t len = c >= 0xC2 && c <= 0xDF ? 2 : c >= 0xE0 && c <= 0xEF ? 3 : c >= 0xF0 && c <= 0xF4 ? 4 : 0;
+        if (len == 0 || i + len > n) return "a byte that is not UTF-8 at " + std::to_string(i);
+        for (std::size_t k = 1; k < len; ++k)
+            if ((b[i + k] & 0xC0u) != 0x80u) return "a byte that is not UTF-8 at " + std::to_string(i);
+        if (c == 0xC2 && b[i + 1] <= 0x9F) return "a raw C1 control at " + std::to_string(i);
+        if ((c == 0xD8 && b[i + 1] == 0x9C) || (c == 0xE2 && b[i + 1] == 0x80 && (b[i + 2] == 0x8E || b[i + 2] == 0x8F)) ||
+            (c == 0xE2 && b[i + 1] == 0x80 && b[i + 2] >= 0xAA && b[i + 2] <= 0xAE) ||
+            (c == 0xE2 && b[i + 1] == 0x81 && b[i + 2] >= 0xA6 && b[i + 2] <= 0xA9))
+            return "a raw bidirectional control at " + std::to_string(i);
+        i += len - 1;
+    }
+    return {};
 }
 
 class HostileInput : public CliTest, public ::testing::WithParamInterface<Hostile> {
@@ -228,6 +278,7 @@ protected:
         if (count_lines(r.err) != 1 || r.err.empty() || r.err.back() != '\n')
             failures.push_back("stderr is not exactly one line");
         if (r.err.rfind("binnacle: ", 0) != 0) failures.push_back("stderr does not start with \"binnacle: \"");
+        if (const std::string u = unsafe_in(r.err); !u.empty()) failures.push_back("stderr holds " + u);
         for (const auto& m : h.mentions)
             if (r.err.find(m) == std::string::npos) failures.push_back("stderr does not mention \"" + m + "\"");
         for (const auto& f : files_ok()) failures.push_back(f);

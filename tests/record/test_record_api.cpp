@@ -68,7 +68,7 @@ const std::vector<std::string>& hostile_good() {
         "back\\slash \\n \\0 \\\\ end\\",
         "Kompas \xF0\x9F\xA7\xAD \xE2\x9A\x93 \xC5\xBB\xC3\xB3\xC5\x82\xC4\x87 \xE6\x97\xA5\xE6\x9C\xAC\xE4\xB8\xB8 "
         "\xD9\x85\xD8\xB1\xD8\xAD\xD8\xA8\xD8\xA7",  // 🧭 ⚓ Żółć 日本丸 مرحبا
-        "e\xCC\x81 combining, \xE2\x80\x8F RTL mark, \xEF\xBB\xBF BOM inside, \xF4\x8F\xBF\xBF max",
+        "e\xCC\x81 combining, \xEF\xBB\xBF BOM inside, \xF4\x8F\xBF\xBF max",
         "%s %n %d {} {0} ${HOME} `id` $(id)",
         "NULL",
         "   leading and trailing spaces   ",
@@ -83,6 +83,16 @@ struct BadText {
 const std::vector<BadText>& hostile_bad() {
     static const std::vector<BadText> v = {
         {"embedded NUL", std::string("abc\0def", 7)},
+        // The bidirectional controls: they would show the text in another order than the one stored.
+        {"RLO (U+202E)", "Exa\xE2\x80\xAEmple"},
+        {"LRE, RLE, PDF, LRO (U+202A-D)", "\xE2\x80\xAA\xE2\x80\xAB\xE2\x80\xAC\xE2\x80\xAD"},
+        {"LRI (U+2066)", "a\xE2\x81\xA6z"},
+        {"RLI (U+2067)", "a\xE2\x81\xA7z"},
+        {"FSI (U+2068)", "a\xE2\x81\xA8z"},
+        {"PDI (U+2069)", "a\xE2\x81\xA9z"},
+        {"LRM (U+200E)", "a\xE2\x80\x8Ez"},
+        {"RLM (U+200F)", "a\xE2\x80\x8Fz"},
+        {"ALM (U+061C)", "a\xD8\x9Cz"},
         {"NUL only", std::string(1, '\0')},
         {"SOH", "a\x01z"},
         {"ESC sequence", "red \x1b[31m text"},
@@ -341,6 +351,42 @@ TEST_F(HostileApi, RefusedWithInputErrorAndNothingWritten) {
     EXPECT_EQ(counts(), counts_before);
     RawDb raw(db());
     EXPECT_EQ(raw.text("PRAGMA quick_check"), "ok");
+}
+
+TEST_F(HostileApi, BidiControlRefusedNamingTheFieldAndTheCharacter) {
+    ApiRecord base(db());
+    Record& r = base.r;
+    const std::string before = r.export_json();
+    Vessel v;
+    v.name = "Exa\xE2\x80\xAEmple";
+    try {
+        r.add_vessel(v);
+        ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.field(), "name");
+        EXPECT_EQ(e.reason(), "contains a bidirectional control (\\u202e) at byte 4: it would show the text in "
+                              "another order than the one stored");
+    }
+    Actualization a = sample_actualization(base.compass, base.adj_uid, "2027-06-01", true);
+    a.observer = "2/O \xE2\x81\xA7";
+    try {
+        r.add_actualization(a);
+        ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.field(), "observer");
+        EXPECT_NE(e.reason().find("(\\u2067) at byte 5"), std::string::npos) << e.what();
+    }
+    Vessel w;
+    w.name = "Ctl";
+    w.note = "ok\nline \x1b[2J";
+    try {
+        r.add_vessel(w);
+        ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.field(), "note");
+        EXPECT_EQ(e.reason(), "contains a control character (\\x1b) at byte 9");
+    }
+    EXPECT_EQ(r.export_json(), before);
 }
 
 TEST_F(HostileApi, C1ControlCharactersRefused) {

@@ -613,6 +613,62 @@ TEST_F(CliRecord, HostileStringsRefusedOnTheCommandLine) {
     EXPECT_EQ(cli_export(db()), before);
 }
 
+// ---- names that lie (issue 15, item 8) ----------------------------------------------------------------------
+
+TEST_F(CliRecord, BidiControlRefusedNamingTheFieldAndShowingItEscaped) {
+    const std::string before = populate();
+    const ProcResult r = bn({"vessel", "add", "--name", "Exa\xE2\x80\xAEmple", "--db", db()});
+    EXPECT_EQ(r.exit_code, 2) << r.describe();
+    EXPECT_TRUE(r.out.empty()) << r.describe();
+    EXPECT_EQ(r.err, "binnacle: field 'name': contains a bidirectional control (\\u202e) at byte 4: it would show "
+                     "the text in another order than the one stored\n");
+    EXPECT_EQ(cli_export(db()), before);
+    expect_refused_unchanged({"compass", "add", "--vessel", "Tug", "--name", "wing \xE2\x81\xA6x"}, before);
+    expect_refused_unchanged({"swing", "record", swing(), "--vessel", "9074729", "--adjuster", "\xE2\x80\x8FJ. K."}, before);
+    // And in an import.
+    json j = fresh_export();
+    j["vessels"][0]["compasses"][0]["name"] = "std\xE2\x80\xAE";
+    spit(file("bidi.json"), j.dump());
+    const ProcResult i = bn({"import", file("bidi.json").string(), "--db", db()});
+    EXPECT_EQ(i.exit_code, 2) << i.describe();
+    EXPECT_NE(i.err.find("field 'vessels[0].compasses[0].name': contains a bidirectional control (\\u202e)"), std::string::npos) << i.describe();
+    EXPECT_EQ(i.err.find("\xE2\x80\xAE"), std::string::npos) << i.describe();
+    EXPECT_EQ(cli_export(db()), before);
+}
+
+TEST_F(CliRecord, StoredTextWithControlsIsPrintedEscaped) {
+    // A record written by another program (or an older binnacle): raw U+202E, ESC and 0xFF stored
+    // through SQLite itself, past the library's input check.
+    populate();
+    {
+        RawDb raw(db(), true);
+        raw.exec("UPDATE vessel SET name = CAST(X'457861E280AE6D706C65' AS TEXT), "  // Exa U+202E mple
+                 "note = CAST(X'6E6F74651B5B324A' AS TEXT) WHERE imo = '9074729'");  // note ESC [2J
+        raw.exec("UPDATE compass SET make = CAST(X'43FF50' AS TEXT), "               // C 0xFF P
+                 "position = CAST(X'E281A7626F78' AS TEXT) WHERE vessel_id = "         // U+2067 box
+                 "(SELECT id FROM vessel WHERE imo = '9074729')");
+        raw.exec("UPDATE adjustment SET place = CAST(X'5363E280AE7A' AS TEXT), adjuster = CAST(X'4A1B5D303B78' AS TEXT)");
+        raw.exec("UPDATE actualization SET observer = CAST(X'322F4FC29B' AS TEXT)");  // 2/O U+009B
+    }
+    auto expect_clean = [](const ProcResult& p, const std::vector<std::string>& shown) {
+        EXPECT_EQ(p.exit_code, 0) << p.describe();
+        for (const auto& s : shown) EXPECT_NE(p.out.find(s), std::string::npos) << "no " << s << " in\n" << p.out;
+        for (const std::string raw : {"\xE2\x80\xAE", "\xE2\x81\xA7", "\x1b", "\xFF", "\xC2\x9B"})
+            EXPECT_EQ(p.out.find(raw), std::string::npos) << "a raw control in\n" << p.out;
+    };
+    expect_clean(bn({"vessel", "list", "--db", db()}), {"Exa\\u202emple"});
+    expect_clean(bn({"vessel", "show", "9074729", "--db", db()}),
+                 {"#1 Exa\\u202emple, IMO 9074729", "note\\x1b[2J", "C\\xffP", "\\u2067box"});
+    expect_clean(bn({"compass", "list", "--vessel", "9074729", "--db", db()}), {"C\\xffP", "\\u2067box"});
+    expect_clean(bn({"history", "--vessel", "9074729", "--db", db()}),
+                 {"Exa\\u202emple (IMO 9074729)", " at Sc\\u202ez", "by J\\x1b]0;x", "by 2/O\\u009b"});
+    expect_clean(bn({"status", "--vessel", "9074729", "--date", "2027-06-01", "--db", db()}), {"Exa\\u202emple — status"});
+    // The JSON keeps the stored text exactly (JSON escapes the control characters itself).
+    const ProcResult js = bn({"vessel", "show", "9074729", "--json", "--db", db()});
+    EXPECT_EQ(js.exit_code, 0) << js.describe();
+    EXPECT_EQ(parse_json(js.out, js.describe())["name"], "Exa\xE2\x80\xAEmple");
+}
+
 TEST_F(CliRecord, HostileStringsRefusedInAnImport) {
     const std::string before = populate();
     const json fresh = fresh_export();

@@ -294,6 +294,19 @@ TEST_F(WorkbenchApi, HostileRequestsGetJsonErrorsAndChangeNothing) {
     expect_error(client_->Post("/api/analyze", "compass_course,deviation\n", "text/csv"), 415, "JSON");
     expect_error(client_->Get("/api/analyze"), 405, "POST");
     expect_error(client_->Get("/api/nothing"), 404, "no API endpoint");
+    // Input quoted in an error is shown escaped (issue 15, item 7): a key, an option's value, a CSV header.
+    expect_error(client_->Post("/api/table", "{\"b\xE2\x80\xAEogus\":1}", "application/json"), 400, "b\\u202eogus");
+    expect_error(client_->Post("/api/analyze", json{{"stdin", "compass_course,deviation,\x1b[31mx\n0,1,2\n"}}.dump(),
+                               "application/json"),
+                 400, "\\x1b[31mx");
+    {
+        const auto r = client_->Post("/api/analyze", json{{"stdin", "compass_course,deviation,a\xE2\x81\xA7" "b\n0,1,2\n"}}.dump(),
+                                     "application/json");
+        ASSERT_TRUE(r);
+        EXPECT_EQ(r->status, 400) << r->body;
+        EXPECT_NE(r->body.find("a\\\\u2067b"), std::string::npos) << r->body;  // JSON text of the escape
+        EXPECT_EQ(r->body.find("\xE2\x81\xA7"), std::string::npos) << r->body;
+    }
     expect_error(client_->Get("/api/../../etc/passwd"), 404, "");
     expect_error(client_->Get("/../../etc/passwd"), 404, "");
     expect_error(client_->Get("/%2e%2e/%2e%2e/etc/passwd"), 404, "");
