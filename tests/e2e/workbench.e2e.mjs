@@ -7,6 +7,10 @@
 //
 // Environment: CHROMIUM (default /usr/bin/chromium); BINNACLE_E2E_SERVER=dev runs tests/e2e/dev-server.mjs
 // instead of `binnacle serve` (for working on the pages without the C++ server).
+// After every step the page's visible text (document.body.innerText) must hold none of the words null,
+// undefined and NaN, and no raw bidirectional control; the session is walked on every page, then again
+// with record text that is long (200 characters), bidirectional (U+202E, stored raw past the record's
+// check) or looks like HTML: shown as text, never as markup, and without a page wider than the window.
 // Exit 0 on success; 1 with a message naming the failed step otherwise. The server and the browser are
 // always stopped.
 import { spawn, execFileSync } from 'node:child_process';
@@ -49,10 +53,26 @@ function cli(args, input) {
   return '';
 }
 
+let watched = null; // the page whose visible text every step checks, once the browser is open
+
+/** The page's visible text holds no null, undefined or NaN (a JSON value shown as text), and no raw
+ * bidirectional control (U+061C, U+200E, U+200F, U+202A–U+202E, U+2066–U+2069). */
+async function expectCleanText(page, where) {
+  const text = await page.evaluate(() => document.body.innerText);
+  const m = /\b(null|undefined|NaN)\b/.exec(text);
+  if (m) {
+    const at = Math.max(0, m.index - 60);
+    fail(`${where}: the page shows "${m[1]}": …${text.slice(at, m.index + 40).replace(/\s+/g, ' ')}…`);
+  }
+  const b = /[\u061c\u200e\u200f\u202a-\u202e\u2066-\u2069]/.exec(text);
+  if (b) fail(`${where}: the page shows a raw U+${b[0].charCodeAt(0).toString(16).toUpperCase()}`);
+}
+
 async function step(name, fn) {
   const t0 = Date.now();
   try {
     const r = await fn();
+    if (watched) await expectCleanText(watched, 'after the step');
     console.log(`ok   ${name} (${Date.now() - t0} ms)`);
     return r;
   } catch (e) {
@@ -155,6 +175,14 @@ async function main() {
   page.setDefaultTimeout(STEP_TIMEOUT);
   page.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(`${m.text()} (${m.location().url || 'page'})`); });
   page.on('pageerror', (e) => consoleErrors.push(`uncaught: ${e.message}`));
+  // The one dialog a page opens on purpose is Adjust's "Start a new session?"; any other (an alert() run
+  // from a name shown as markup) is an error.
+  page.on('dialog', (d) => {
+    if (d.type() === 'confirm' && /^Start a new session\?/.test(d.message())) { d.accept().catch(() => {}); return; }
+    consoleErrors.push(`a dialog opened (markup ran?): ${d.message()}`);
+    d.dismiss().catch(() => {});
+  });
+  watched = page;
   page.on('requestfailed', (r) => failedRequests.push(`${r.method()} ${r.url()}: ${r.failure() && r.failure().errorText}`));
   page.on('response', (r) => { if (r.status() >= 400) badResponses.push(`${r.request().method()} ${r.url()}: HTTP ${r.status()}`); });
   // Nothing may come from anywhere but our server.
@@ -369,6 +397,7 @@ async function main() {
       await page.waitForFunction((r) => Array.from(document.querySelectorAll('#adj-steps tr td:nth-child(2)')).some((td) => td.textContent === r), reading);
       const text = await page.textContent('[data-testid="adj-do"]');
       if (!text.includes(corrector)) fail(`after "${reading}" the instruction is "${text}", expected the ${corrector}`);
+      await expectCleanText(page, `after "${reading}"`);
     }
     const next = await page.textContent('#adj-next-heading');
     if (next.trim() !== 'S') fail(`the next heading is "${next}", expected S`);
@@ -376,6 +405,30 @@ async function main() {
     await page.waitForSelector('#adj-report:not([hidden])');
     const verdict = await page.textContent('[data-testid="adj-check-swing"]');
     if (!/yes/.test(verdict)) fail(`after two headings the report says "${verdict}"; a check swing is needed`);
+  });
+
+  await step('Adjust: the whole simulated session to the end (every heading, the vfi), Finish', async () => {
+    // The readings of `binnacle adjust --simulate examples/ship_unadjusted.json --vfi` (its "> " lines).
+    const played = cli(['adjust', '--simulate', path.join(root, 'examples/ship_unadjusted.json'), '--vfi'])
+      .split('\n').filter((l) => l.startsWith('> ')).map((l) => l.slice(2).trim());
+    if (played.length < 7) fail(`the simulated session has ${played.length} readings, expected the plan's six and a vfi`);
+    await page.click('#adj-new');
+    await page.waitForFunction(() => document.querySelectorAll('#adj-steps tr').length === 0);
+    await page.fill('#adj-lambda', '0.9');
+    for (const reading of played) {
+      await page.fill('#adj-reading', reading);
+      await page.press('#adj-reading', 'Enter');
+      await page.waitForFunction((r) => Array.from(document.querySelectorAll('#adj-steps tr td:nth-child(2)')).some((td) => td.textContent === r), reading);
+      const error = await page.isVisible('#adj-error');
+      if (error) fail(`"${reading}" was refused: ${await page.textContent('#adj-error')}`);
+      await expectCleanText(page, `after "${reading}"`);
+    }
+    const vfi = await page.textContent('[data-testid="adj-do"]');
+    if (!/heeling magnet: bring the instrument to \d\.\d{3} × the shore value/.test(vfi)) fail(`the vfi step says "${vfi}"`);
+    await page.click('#adj-finish');
+    await page.waitForSelector('#adj-report:not([hidden])');
+    const done = await page.textContent('#adj-report');
+    if (!/Done: B yes, C yes, D yes, heeling magnet yes\./.test(done)) fail(`the report of the whole session says "${done.replace(/\s+/g, ' ').slice(0, 200)}"`);
     await page.screenshot({ path: path.join(outDir, 'workbench-adjust.png'), fullPage: true });
   });
 
@@ -418,6 +471,75 @@ async function main() {
       }, [id, before[k]]);
     }
     await page.screenshot({ path: path.join(outDir, 'workbench-swing-sample.png'), fullPage: true });
+  });
+
+  // ---- Record text that is long, bidirectional or looks like HTML. -------------------------------------
+  const longName = `Long ${'x'.repeat(195)}`; // 200 characters, the record's limit, one unbreakable word
+  const htmlNames = ['<b>x</b>', '<img src=x onerror=alert(1)>'];
+  await step('Record text: names that look like HTML and a 200-character name, added from the form', async () => {
+    await page.click('#nav-vessels');
+    for (const name of [...htmlNames, longName]) {
+      await page.fill('#vessel-name', name);
+      await page.fill('#vessel-call-sign', '');
+      await page.press('#vessel-name', 'Enter');
+      await page.waitForSelector('#vessel-add-msg[data-kind="ok"]');
+      await page.waitForFunction((n) => Array.from(document.querySelectorAll('#vessel-list .choice-main')).some((e) => e.textContent === n), name);
+    }
+    const markup = await page.$$eval('#vessel-list b, #vessel-list img, #selection b, #selection img', (e) => e.length);
+    if (markup) fail(`${markup} element(s) made from a vessel's name: shown as markup, not as text`);
+  });
+
+  const markRefusal = [badResponses.length, consoleErrors.length];
+  await step('Record text: a bidirectional control is refused by the form, the refusal shown escaped', async () => {
+    await page.fill('#vessel-name', 'Exa\u202emple');
+    await page.press('#vessel-name', 'Enter');
+    await page.waitForFunction(() => /bidirectional/.test(document.querySelector('#vessel-add-msg').textContent));
+    const msg = await page.textContent('#vessel-add-msg');
+    if (!msg.includes('\\u202e') || msg.includes('\u202e')) fail(`the refusal reads "${msg}"`);
+    await page.fill('#vessel-name', '');
+  });
+  // the deliberate refusal answers 400 once: that one is expected
+  badResponses.push(...badResponses.splice(markRefusal[0]).filter((r) => !/\/api\/vessel\/add: HTTP 400$/.test(r)));
+  consoleErrors.push(...consoleErrors.splice(markRefusal[1]).filter((m) => !/status of 400/.test(m)));
+
+  await step('Record text: a raw U+202E stored past the check (by another program) is shown escaped', async () => {
+    cli(['vessel', 'add', '--name', 'Bidi placeholder', '--db', db]);
+    cli(['compass', 'add', '--vessel', 'Bidi placeholder', '--make', 'Plath \u00d8 \u00b0 \u041a\u043e\u043c\u043f\u0430\u0441', '--db', db]);
+    execFileSync('sqlite3', [db, `UPDATE vessel SET name = 'Exa' || char(0x202e) || 'mple' WHERE name = 'Bidi placeholder';`]);
+    await page.click('#nav-swing');
+    await page.click('#nav-vessels');
+    await page.waitForFunction(() => Array.from(document.querySelectorAll('#vessel-list .choice-main')).some((e) => e.textContent === 'Exa\\u202emple'));
+    const id = await page.$$eval('#vessel-list .choice', (labels) => {
+      const l = labels.find((e) => e.querySelector('.choice-main').textContent === 'Exa\\u202emple');
+      return l && l.dataset.testid;
+    });
+    await page.check(`[data-testid="${id}"] input`);
+    await page.waitForFunction(() => /Exa\\u202emple/.test(document.querySelector('#selection').textContent));
+    // valid UTF-8 (Ø, °, Cyrillic) is shown as it is
+    await page.waitForFunction(() => document.querySelector('#compass-list').textContent.includes('Plath \u00d8 \u00b0 \u041a\u043e\u043c\u043f\u0430\u0441'));
+  });
+
+  await step('Record text: every page with the odd vessel selected, no page wider than the window', async () => {
+    for (const [nav, ready] of [['#nav-vessels', '#vessel-list'], ['#nav-swing', '#swing-rows'], ['#nav-actualize', '#act-record-table'],
+      ['#nav-adjust', '#adj-reading'], ['#nav-accuracy', '#acc-rows'], ['#nav-history', '#history-status, #history-rows, main']]) {
+      await page.click(nav);
+      await page.waitForSelector(ready, { state: 'attached' });
+      await page.waitForTimeout(150); // the page's requests answer
+      await expectCleanText(page, nav.slice(5));
+      const wide = await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
+      if (wide > 1) fail(`${nav.slice(5)}: the page is ${wide} px wider than the window`);
+    }
+    // and the long name selected, in the header and on Vessels
+    await page.click('#nav-vessels');
+    const id = await page.$$eval('#vessel-list .choice', (labels, n) => {
+      const l = labels.find((e) => e.querySelector('.choice-main').textContent === n);
+      return l && l.dataset.testid;
+    }, longName);
+    await page.check(`[data-testid="${id}"] input`);
+    await page.waitForFunction((n) => document.querySelector('#selection').textContent.includes(n), longName);
+    const wide = await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
+    if (wide > 1) fail(`with the 200-character name the page is ${wide} px wider than the window`);
+    await page.screenshot({ path: path.join(outDir, 'workbench-odd-names.png'), fullPage: true });
   });
 
   await step('no failed request, no console error', async () => {

@@ -1,6 +1,6 @@
 // Binnacle workbench: the single-page app's shell — hash routes, the selected vessel and compass
 // (kept in localStorage, shown in the header), the day/night theme. Each page is its own module.
-import { $, $$, apiGet, say, setOffered } from './util.js';
+import { $, $$, apiGet, say, setOffered, fmtText } from './util.js';
 import * as vessels from './page-vessels.js';
 import * as swing from './page-swing.js';
 import * as actualize from './page-actualize.js';
@@ -62,10 +62,10 @@ function showSelection() {
     el.dataset.state = 'none';
   } else {
     const imo = vessel.imo ? ` (IMO ${vessel.imo})` : '';
-    el.textContent = `${vessel.name}${imo} · ${compass ? `${compass.name} compass` : 'no compass selected'}`;
+    el.textContent = `${fmtText(vessel.name)}${imo} · ${compass ? `${fmtText(compass.name)} compass` : 'no compass selected'}`;
     el.dataset.state = compass ? 'ok' : 'partial';
   }
-  const compassText = compass && vessel ? `the ${compass.name} compass of ${vessel.name}` : 'the selected compass (none yet: see Vessels)';
+  const compassText = compass && vessel ? `the ${fmtText(compass.name)} compass of ${fmtText(vessel.name)}` : 'the selected compass (none yet: see Vessels)';
   for (const span of $$('.sel-compass')) span.textContent = compassText;
 }
 
@@ -111,7 +111,7 @@ async function start() {
     ctx.info = await response.json();
     setOffered(ctx.info);
     $('#server-version').textContent = ctx.info.version ? `v${ctx.info.version}` : '';
-    $('#db-path').textContent = ctx.info.db || '(unknown)';
+    $('#db-path').textContent = fmtText(ctx.info.db || '(unknown)');
   } catch (e) {
     say($('#global-error'), `The Binnacle server does not answer (${e.message}). Is "binnacle serve" running?`);
   }

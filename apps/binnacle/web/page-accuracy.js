@@ -1,6 +1,6 @@
 // Accuracy: the seed's Fig. 1 for the user's error levels, on the selected compass's table or typed
 // coefficients — the picture (/api/plot/accuracy) and the numbers (accuracy --json), best courses.
-import { $, h, apiGet, apiSvg, showPicture, say, textOf, numberOf, percentOf, fmtCourse, fmtDeg, fmtCoef, fmtNum } from './util.js';
+import { $, fill, fmtText, h, apiGet, apiSvg, showPicture, say, textOf, numberOf, percentOf, fmtCourse, fmtDeg, fmtCoef, fmtNum } from './util.js';
 
 let ctx;
 let seq = 0;
@@ -53,8 +53,8 @@ async function compute() {
   } catch (e) {
     if (mySeq !== seq) return;
     say(err, e.message);
-    $('#acc-rows').replaceChildren();
-    $('#acc-best').replaceChildren();
+    fill($('#acc-rows'));
+    fill($('#acc-best'));
     return;
   }
   try {
@@ -69,7 +69,7 @@ async function compute() {
 }
 
 function showNumbers(list) {
-  $('#acc-rows').replaceChildren(...list.map((r) => h('tr', {},
+  fill($('#acc-rows'), ...list.map((r) => h('tr', {},
     h('td', { class: 'num' }, fmtCourse(r.compass_course, 0)),
     h('td', { class: 'num' }, fmtDeg(r.m_dB)),
     h('td', { class: 'num' }, fmtDeg(r.m_dC)),
@@ -82,7 +82,7 @@ function showNumbers(list) {
   const b = best((r) => r.m_dB);
   const c = best((r) => r.m_dC);
   const both = best((r) => Math.max(r.m_dB, r.m_dC));
-  $('#acc-best').replaceChildren(
+  fill($('#acc-best'), 
     h('li', {}, `For B alone: ${b.courses.join(', ')} (m_ΔB ${fmtDeg(b.min)})`),
     h('li', {}, `For C alone: ${c.courses.join(', ')} (m_ΔC ${fmtDeg(c.min)})`),
     h('li', {}, `For B and C together: ${both.courses.join(', ')} (both within ${fmtDeg(both.min)})`));

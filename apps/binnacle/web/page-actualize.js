@@ -1,7 +1,7 @@
 // Actualize: the single-course method as a wizard — (1) the table kept, (2) δ on the present course,
 // (3) H_k/H and the error levels, (4) the result (a dry run), (5) save to the record.
 import {
-  $, $$, h, apiPost, say, textOf, numberOf, percentOf, today, showWarnings,
+  $, fill, fmtText, $$, h, apiPost, say, textOf, numberOf, percentOf, today, showWarnings,
   fmtCourse, fmtDev, fmtCoef, fmtDeg, fmtNum,
 } from './util.js';
 
@@ -81,7 +81,7 @@ async function loadTable() {
   }
   if (!useRecord() && !textOf($('#act-coefficients'))) { $('#act-table-record').checked = true; tableChoice(); }
   const c = latest.coefficients;
-  p.textContent = `Full adjustment of ${latest.date}${latest.place ? ` at ${latest.place}` : ''}: A ${fmtCoef(c.A)}, B_T ${fmtCoef(c.B)}, C_T ${fmtCoef(c.C)}, D ${fmtCoef(c.D)}, E ${fmtCoef(c.E)}, λ ${latest.lambda !== undefined && latest.lambda !== null ? fmtNum(latest.lambda, 4) : 'not known'}.`;
+  p.textContent = `Full adjustment of ${latest.date}${latest.place ? ` at ${fmtText(latest.place)}` : ''}: A ${fmtCoef(c.A)}, B_T ${fmtCoef(c.B)}, C_T ${fmtCoef(c.C)}, D ${fmtCoef(c.D)}, E ${fmtCoef(c.E)}, λ ${latest.lambda !== undefined && latest.lambda !== null ? fmtNum(latest.lambda, 4) : 'not known'}.`;
 }
 
 function checkTable() {
@@ -246,7 +246,7 @@ function showResult(r) {
   set('#act-m-dC', r.m_dC !== undefined && r.m_dC !== null ? `±${fmtDeg(r.m_dC)}` : '—', r.m_dC);
   $('#act-summary').textContent = `Compass course ${fmtCourse(r.compass_course)}, deviation ${fmtDev(r.deviation, 2)}, H_k/H ${fmtNum(r.hk_ratio && r.hk_ratio.value, 4)}, λ ${fmtNum(r.lambda, 4)}. The exact solution is the answer; the small-angle one (the seed's eqs. 11–12) differs by ${fmtDeg(r.simplified_difference)}.`;
   $('#act-magnetic-course').textContent = fmtCourse(r.magnetic_course);
-  $('#act-correctors').replaceChildren(...(r.correctors || []).map((c) => h('li', {}, c.text)));
+  fill($('#act-correctors'), ...(r.correctors || []).map((c) => h('li', {}, c.text)));
   if (!(r.correctors || []).length) $('#act-correctors').append(h('li', {}, 'Nothing to move: B and C are the table\'s.'));
   const ab = r.after_B;
   set('#act-after-b', ab ? `the compass reads ${fmtCourse(ab.compass_reading)} (deviation ${fmtDev(ab.deviation, 2)}), deflector H_k/H ${fmtNum(ab.hk_ratio, 4)}` : '—');

@@ -1,6 +1,6 @@
 // Adjust: Airy's method guided heading by heading. Stateless on the server: the page keeps the readings
 // (and in localStorage, so a reload resumes) and posts them all each time, one "step" each (--step).
-import { $, h, apiPost, say, textOf, numberOf, fmtCourse, fmtDev, fmtCoef, fmtDeg } from './util.js';
+import { $, fill, fmtText, h, apiPost, say, textOf, numberOf, fmtCourse, fmtDev, fmtCoef, fmtDeg, fmtNum } from './util.js';
 
 const KEY = 'binnacle.adjust.session';
 const COEFS = ['A', 'B', 'C', 'D', 'E'];
@@ -147,17 +147,19 @@ function render() {
   const box = $('#adj-instruction');
   if (last) {
     box.hidden = false;
-    const isVfi = last.vfi_target !== undefined && last.vfi_target !== null;
-    box.replaceChildren(
-      h('h2', {}, `Step ${last.step} · ${last.heading ? `${last.heading}${last.magnetic_heading !== undefined && last.magnetic_heading !== null ? ` (${fmtCourse(last.magnetic_heading, 0)} magnetic)` : ''}` : last.input}`),
+    // A vertical force instrument step carries vfi_target_ratio and no heading, reading or removal.
+    const isVfi = last.vfi_target_ratio !== undefined && last.vfi_target_ratio !== null;
+    const has = (v) => v !== undefined && v !== null;
+    fill(box,
+      h('h2', {}, `Step ${last.step} · ${last.heading ? `${last.heading}${has(last.magnetic_heading) ? ` (${fmtCourse(last.magnetic_heading, 0)} magnetic)` : ''}` : fmtText(last.input)}`),
       isVfi ? null : h('p', {}, `Compass ${fmtCourse(last.compass_reading)} · deviation ${fmtDev(last.deviation, 1)}`),
       h('p', { class: 'big', dataset: { testid: 'adj-do' } },
-        last.corrector ? `${last.corrector}: remove ${last.removal || ''} (${fmtDev(last.remove, 1)})` : 'nothing to move (a check reading)',
-        last.bring_compass_to !== undefined && last.bring_compass_to !== null ? ` — bring the compass to ${fmtCourse(last.bring_compass_to)}` : ''),
+        isVfi ? `${last.corrector}: bring the instrument to ${fmtNum(last.vfi_target_ratio, 3)} × the shore value (now ${fmtNum(last.vfi_ratio, 3)})`
+          : last.corrector ? `${last.corrector}: remove ${fmtText(last.removal, '')} (${fmtDev(last.remove, 1)})` : 'nothing to move (a check reading)',
+        has(last.bring_compass_to) ? ` — bring the compass to ${fmtCourse(last.bring_compass_to)}` : ''),
       last.direction ? h('p', { dataset: { testid: 'adj-direction' } }, last.direction) : null,
-      last.coefficient_change !== undefined && last.coefficient_change !== null && last.corrector
+      has(last.coefficient_change) && last.corrector
         ? h('p', { class: 'muted' }, `this moves the coefficient by ${fmtCoef(last.coefficient_change)}; ${fmtDev(last.target_deviation, 1)} is left on this heading`) : null,
-      isVfi ? h('p', {}, `bring the instrument to ${Number(last.vfi_target).toFixed(3)} × the shore value`) : null,
       last.next ? h('p', {}, `Next: ${last.next}`) : h('p', {}, 'The plan is done: read any heading again for a second round, or Finish.'),
       ...(last.warnings || []).map((w) => h('p', { class: 'warn' }, w)));
   } else {
@@ -165,15 +167,15 @@ function render() {
   }
 
   const est = estimateOf();
-  $('#adj-estimate-rows').replaceChildren(...COEFS.map((k) => h('tr', {},
+  fill($('#adj-estimate-rows'), ...COEFS.map((k) => h('tr', {},
     h('th', { scope: 'row' }, k),
     h('td', { class: 'num', dataset: { testid: `adj-est-${k}` } }, est ? `${fmtCoef(est.coefficients[k])} ± ${fmtDeg(est.std_error[k])}` : '—'),
     h('td', {}, est ? (est.determined[k] ? 'yes' : 'no — from the prior') : '—'))));
   $('#adj-estimate-note').textContent = est
-    ? `λ ${Number(est.lambda).toFixed(3)}; ${est.readings} reading${est.readings === 1 ? '' : 's'}; largest residual ${fmtDev(est.largest.deviation, 1)} ± ${fmtDeg(est.largest.std_error, 1)} near ${fmtCourse(est.largest.compass_course, 0)}`
+    ? `λ ${fmtNum(est.lambda, 3)}; ${fmtText(est.readings)} reading${est.readings === 1 ? '' : 's'}; largest residual ${fmtDev(est.largest.deviation, 1)} ± ${fmtDeg(est.largest.std_error, 1)} near ${fmtCourse(est.largest.compass_course, 0)}`
     : 'No reading yet.';
 
-  $('#adj-steps').replaceChildren(...steps.map((s) => h('tr', {},
+  fill($('#adj-steps'), ...steps.map((s) => h('tr', {},
     h('td', { class: 'num' }, String(s.step)), h('td', {}, s.input), h('td', {}, s.heading || ''),
     h('td', { class: 'num' }, s.deviation !== undefined && s.deviation !== null ? fmtDev(s.deviation, 1) : ''),
     h('td', {}, s.corrector || '—'), h('td', {}, s.removal || ''),
@@ -184,7 +186,7 @@ function render() {
     rep.hidden = false;
     rep.tabIndex = -1;
     const e = report.estimate;
-    rep.replaceChildren(
+    fill(rep, 
       h('h2', {}, 'End of the adjustment'),
       h('p', { class: `big ${report.check_swing_needed ? 'bad-text' : 'ok-text'}`, dataset: { testid: 'adj-check-swing' } },
         `Check swing needed: ${report.check_swing_needed ? 'yes' : 'no'}`),

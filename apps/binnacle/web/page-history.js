@@ -1,6 +1,6 @@
 // History: the full adjustments and actualizations of the selected compass, its status, the B/C picture
 // and the deviation card (PDF / SVG / PNG).
-import { $, h, apiGet, apiSvg, showPicture, say, query, fmtCourse, fmtDev, fmtCoef, fmtDeg, fmtNum, fmtDate } from './util.js';
+import { $, fill, fmtText, h, apiGet, apiSvg, showPicture, say, query, fmtCourse, fmtDev, fmtCoef, fmtDeg, fmtNum, fmtDate } from './util.js';
 
 let ctx;
 
@@ -37,8 +37,8 @@ async function load() {
   const rowsEl = $('#history-rows');
   const statusEl = $('#history-status');
   if (!ctx.selection.vessel || !ctx.selection.compass) {
-    rowsEl.replaceChildren();
-    statusEl.replaceChildren(h('p', {}, 'Select a vessel and a compass on the Vessels page.'));
+    fill(rowsEl);
+    fill(statusEl, h('p', {}, 'Select a vessel and a compass on the Vessels page.'));
     $('#history-plot').hidden = true;
     return;
   }
@@ -56,7 +56,7 @@ async function load() {
   const st = ((status.result && status.result.compasses) || []).find((c) => c.id === id);
   showStatus(statusEl, st, status.result && status.result.date);
   const entries = comp ? comp.history : [];
-  rowsEl.replaceChildren(...entries.slice().reverse().map(row)); // the latest on top
+  fill(rowsEl, ...entries.slice().reverse().map(row)); // the latest on top
   if (!entries.length) rowsEl.append(h('tr', {}, h('td', { colspan: '13', class: 'muted' }, 'Nothing recorded for this compass yet.')));
   if (entries.length) {
     try {
@@ -75,10 +75,10 @@ async function load() {
 
 function showStatus(el, st, date) {
   if (!st) {
-    el.replaceChildren(h('p', {}, 'No status for this compass.'));
+    fill(el, h('p', {}, 'No status for this compass.'));
     return;
   }
-  el.replaceChildren(
+  fill(el, 
     h('h2', {}, 'Status ', h('span', { class: `state state-${st.state.replace(/\s+/g, '-')}`, dataset: { testid: 'history-state' } }, st.state)),
     h('p', {}, [
       st.valid_until ? `Table good until ${fmtDate(st.valid_until)}.` : 'No valid table.',
@@ -93,7 +93,7 @@ function row(e) {
   const c = e.coefficients || {};
   if (e.type === 'adjustment') {
     return h('tr', { class: 'adjustment', dataset: { testid: 'history-adjustment', uid: e.uid } },
-      h('td', { class: 'nowrap' }, fmtDate(e.date)), h('td', {}, `full adjustment (${e.observations} headings)`), h('td', {}, e.place || ''),
+      h('td', { class: 'nowrap' }, fmtDate(e.date)), h('td', {}, `full adjustment (${fmtText(e.observations)} headings)`), h('td', {}, e.place || ''),
       h('td', { class: 'num' }, fmtCoef(c.A)), h('td', { class: 'num' }, fmtCoef(c.B)), h('td', { class: 'num' }, fmtCoef(c.C)),
       h('td', { class: 'num' }, fmtCoef(c.D)), h('td', { class: 'num' }, fmtCoef(c.E)),
       h('td', { class: 'num' }, e.lambda !== undefined && e.lambda !== null ? fmtNum(e.lambda, 4) : '—'),

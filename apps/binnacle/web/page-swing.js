@@ -1,7 +1,7 @@
 // Swing: enter a full swing (8 or 24 headings), see A–E, λ, σ, residuals, the table and the pictures live,
 // and save it to the record as the selected compass's full adjustment.
 import {
-  $, h, apiPost, apiSvg, showPicture, say, debounce, csvField, textOf, numberOf, today,
+  $, fill, fmtText, h, apiPost, apiSvg, showPicture, say, debounce, csvField, textOf, numberOf, today,
   fmtCourse, fmtDev, fmtCoef, fmtDeg, fmtNum,
 } from './util.js';
 
@@ -70,7 +70,7 @@ function hasDeviations() {
 }
 
 function fillRows(n) {
-  $('#swing-rows').replaceChildren();
+  fill($('#swing-rows'));
   const step = 360 / n;
   for (let i = 0; i < n; i++) addRow({ course: String(Math.round(i * step)).padStart(3, '0') });
 }
@@ -150,7 +150,7 @@ function loadDraft() {
     draft = JSON.parse(localStorage.getItem(DRAFT_KEY) || 'null');
   } catch { /* ignore */ }
   if (Array.isArray(draft) && draft.length) {
-    $('#swing-rows').replaceChildren();
+    fill($('#swing-rows'));
     for (const v of draft) addRow(v);
     $('#swing-headings').value = draft.length === 24 ? '24' : '8';
   } else {
@@ -241,7 +241,7 @@ function showResult(r, lineToRow) {
     : '—';
   $('#swing-largest').classList.toggle('bad-text', L && !L.within_limit);
   const ul = $('#swing-warnings');
-  ul.replaceChildren(...(r.warnings || []).map((w) => h('li', {}, w)));
+  fill(ul, ...(r.warnings || []).map((w) => h('li', {}, w)));
   ul.hidden = !(r.warnings && r.warnings.length);
 
   clearRowResults();
@@ -259,7 +259,7 @@ function showResult(r, lineToRow) {
       tr.title = `|t| > 3: re-observe compass course ${fmtCourse(res.compass_course)}`;
     } else tr.title = '';
   }
-  $('#swing-table-rows').replaceChildren(...(r.table || []).map((t) => h('tr', {},
+  fill($('#swing-table-rows'), ...(r.table || []).map((t) => h('tr', {},
     h('td', { class: 'num' }, fmtCourse(t.compass_course, 0)),
     h('td', { class: 'num' }, fmtDev(t.deviation, 1)),
     h('td', { class: 'num' }, fmtCourse(t.magnetic_course, 1)))));
@@ -347,7 +347,7 @@ async function openFile(event) {
     say(error, `${file.name}: the header must name compass_course and deviation (as examples/swing.csv)`);
     return;
   }
-  $('#swing-rows').replaceChildren();
+  fill($('#swing-rows'));
   for (const l of lines.slice(1)) {
     const f = csvSplit(l);
     const get = (name) => (col(name) >= 0 ? f[col(name)] || '' : '');

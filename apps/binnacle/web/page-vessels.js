@@ -1,5 +1,5 @@
 // Vessels: pick the vessel and the compass from the record, with each compass's state; add either.
-import { $, h, apiGet, apiPost, say, textOf, fmtDate } from './util.js';
+import { $, fill, fmtText, h, apiGet, apiPost, say, textOf, fmtDate } from './util.js';
 
 let ctx;
 let vessels = [];
@@ -37,11 +37,11 @@ async function loadVessels() {
 function renderVessels() {
   const list = $('#vessel-list');
   if (!vessels.length) {
-    list.replaceChildren(h('p', { class: 'muted' }, 'No vessel in the record yet: add one below.'));
+    fill(list, h('p', { class: 'muted' }, 'No vessel in the record yet: add one below.'));
     return;
   }
   const current = ctx.selection.vessel && ctx.selection.vessel.id;
-  list.replaceChildren(...vessels.map((v) => h('label', { class: 'choice', dataset: { testid: `vessel-${v.id}` } },
+  fill(list, ...vessels.map((v) => h('label', { class: 'choice', dataset: { testid: `vessel-${v.id}` } },
     h('input', {
       type: 'radio', name: 'vessel', value: String(v.id), checked: v.id === current,
       onchange: () => { ctx.select(v, null); loadCompasses(); },
@@ -54,11 +54,11 @@ async function loadCompasses() {
   const vessel = ctx.selection.vessel;
   const list = $('#compass-list');
   say($('#compass-list-msg'), '');
-  $('#compass-vessel-name').textContent = vessel ? vessel.name : 'the vessel';
-  $('#compass-add-vessel').textContent = vessel ? vessel.name : 'the selected vessel (select one first)';
+  $('#compass-vessel-name').textContent = vessel ? fmtText(vessel.name) : 'the vessel';
+  $('#compass-add-vessel').textContent = vessel ? fmtText(vessel.name) : 'the selected vessel (select one first)';
   $('#compass-add').disabled = !vessel;
   if (!vessel) {
-    list.replaceChildren(h('p', { class: 'muted' }, 'Select a vessel.'));
+    fill(list, h('p', { class: 'muted' }, 'Select a vessel.'));
     return;
   }
   let compasses = [];
@@ -82,10 +82,10 @@ async function loadCompasses() {
     ctx.select(vessel, null);
   }
   if (!compasses.length) {
-    list.replaceChildren(h('p', { class: 'muted' }, 'No compass yet: add one below.'));
+    fill(list, h('p', { class: 'muted' }, 'No compass yet: add one below.'));
     return;
   }
-  list.replaceChildren(...compasses.map((c) => {
+  fill(list, ...compasses.map((c) => {
     const st = states.get(c.id);
     const state = st ? st.state : 'unknown';
     return h('label', { class: 'choice', dataset: { testid: `compass-${c.id}` } },

@@ -188,7 +188,56 @@ export function today() {
 export const $ = (sel, root = document) => root.querySelector(sel);
 export const $$ = (sel, root = document) => Array.from(root.querySelectorAll(sel));
 
-/** Creates an element: h('td', {class: 'num', dataset: {testid: 'x'}}, 'text', child…). */
+// ---------------------------------------------------------------------------------------------------
+// Text from the record or the server, shown safely
+
+/**
+ * A possibly-null text value as shown on a page: null, undefined and NaN become the fallback ('—'), never
+ * the words "null", "undefined" or "NaN"; a string is shown with every control character and
+ * bidirectional control as a visible escape, as the CLI shows it (binnacle/core/text.hpp quote_input):
+ * "\x1b", "\u0085", "\u202e"; a lone UTF-16 surrogate (no character at all) as "\ud800". Everything
+ * else, "Ø", "°" and Cyrillic included, is shown as it is. Text is always put in the page as text
+ * (textContent, text nodes), never as markup.
+ */
+export function fmtText(value, fallback = '—') {
+  if (value === null || value === undefined) return fallback;
+  if (typeof value === 'number' && !Number.isFinite(value)) return fallback;
+  return String(value).replace(
+    /[\u0000-\u001f\u007f-\u009f\u061c\u200e\u200f\u202a-\u202e\u2066-\u2069]|[\ud800-\udbff](?![\udc00-\udfff])|(?<![\ud800-\udbff])[\udc00-\udfff]/g,
+    (c) => {
+      const n = c.charCodeAt(0);
+      if (c === '\t') return '\\t';
+      if (c === '\n') return '\\n';
+      if (c === '\r') return '\\r';
+      if (n < 0x20 || n === 0x7f) return `\\x${n.toString(16).padStart(2, '0')}`;
+      return `\\u${n.toString(16).padStart(4, '0')}`;
+    });
+}
+
+/** The children h() and fill() put in an element: null, undefined and false are left out (never shown
+ * as "null"), a Node as it is, anything else as a text node of fmtText(). */
+function childNodes(children) {
+  const out = [];
+  for (const c of children.flat()) {
+    if (c === undefined || c === null || c === false) continue;
+    out.push(c instanceof Node ? c : document.createTextNode(fmtText(c)));
+  }
+  return out;
+}
+
+/** Replaces the children of el, with h()'s rules for each child (replaceChildren would show a null as "null"). */
+export function fill(el, ...children) {
+  el.replaceChildren(...childNodes(children));
+  return el;
+}
+
+/** Sets the text of el (e.g. a record name) through fmtText. */
+export function setText(el, value, fallback = '—') {
+  if (el) el.textContent = fmtText(value, fallback);
+}
+
+/** Creates an element: h('td', {class: 'num', dataset: {testid: 'x'}}, 'text', child…). Text children go
+ * through fmtText; null, undefined and false children are left out. */
 export function h(tag, attrs = {}, ...children) {
   const el = document.createElement(tag);
   for (const [k, v] of Object.entries(attrs || {})) {
@@ -200,17 +249,14 @@ export function h(tag, attrs = {}, ...children) {
     else if (v === true) el.setAttribute(k, '');
     else el.setAttribute(k, String(v));
   }
-  for (const c of children.flat()) {
-    if (c === undefined || c === null || c === false) continue;
-    el.append(c instanceof Node ? c : document.createTextNode(String(c)));
-  }
+  el.append(...childNodes(children));
   return el;
 }
 
 /** Shows a message in an alert area (role="alert" or "status"); empty text hides it. */
 export function say(el, text, kind = 'error') {
   if (!el) return;
-  el.textContent = text || '';
+  el.textContent = text ? fmtText(text) : '';
   el.hidden = !text;
   el.dataset.kind = kind;
 }
@@ -232,7 +278,7 @@ export function debounce(fn, ms = 300) {
 
 /** A list of warnings as <li>s into ul; hides it when empty. */
 export function showWarnings(ul, warnings) {
-  ul.replaceChildren(...(warnings || []).map((w) => h('li', {}, w)));
+  fill(ul, (warnings || []).map((w) => h('li', {}, w)));
   ul.hidden = !(warnings && warnings.length);
 }
 
