@@ -75,6 +75,7 @@ add_library(binnacle_cli_heavy OBJECT
   apps/binnacle/cmd_options.cpp
   apps/binnacle/option_table.cpp
   apps/binnacle/workbench_api.cpp
+  apps/binnacle/workbench_commands.cpp
   apps/binnacle/subprocess.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/web_assets.cpp
 )

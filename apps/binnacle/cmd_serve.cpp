@@ -163,8 +163,11 @@ int run_serve(const ServeOptions& o) {
             const std::string type = req.get_header_value("Content-Type");
             if (type.rfind("application/json", 0) != 0)
                 return set_reply(res, error_reply(415, "send the options as JSON (Content-Type: application/json)"));
-            options = nlohmann::json::parse(req.body, nullptr, false);
-            if (options.is_discarded()) return set_reply(res, error_reply(400, "the request body is not valid JSON"));
+            try {
+                options = options_from_body(req.body);
+            } catch (const ApiError& e) {
+                return set_reply(res, error_reply(e.status, e.message));
+            }
         } else {
             if (!c->read_only)
                 return set_reply(res, error_reply(405, fmt::format("binnacle {} changes or reads input: POST it", path)));

@@ -67,6 +67,10 @@ inline constexpr std::size_t api_max_value_bytes = 4096;
 /// standard input. `db` is the server's record. Throws ApiError (400) naming the key and the reason.
 ApiInvocation build_invocation(const ApiCommand& c, const nlohmann::json& options, const std::string& db);
 
+/// A POST body as the options object (any JSON value; build_invocation refuses what is not an object).
+/// Throws ApiError (400) "the request body is not valid JSON".
+nlohmann::json options_from_body(std::string_view body);
+
 /// GET query parameters as the options object: every value a string; "true"/"" make a flag, "false" drops it.
 nlohmann::json options_from_query(const std::vector<std::pair<std::string, std::string>>& params);
 
