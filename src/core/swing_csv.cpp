@@ -61,9 +61,12 @@ std::vector<std::string> split(std::string_view line) {
     return out;
 }
 
-/// A field for CSV output: quoted when it holds a comma, a quote or leading/trailing blanks.
+/// A field for CSV output: quoted when it holds a comma, a quote or a carriage return, or begins or ends
+/// with a blank (space or tab): what the reader would otherwise split, trim or take for a CR LF line end.
 std::string csv_field(const std::string& f) {
-    if (f.find_first_of(",\"") == std::string::npos && (f.empty() || (f.front() != ' ' && f.back() != ' '))) return f;
+    const auto blank = [](char c) { return c == ' ' || c == '\t'; };
+    if (f.find_first_of(",\"\r") == std::string::npos && (f.empty() || (!blank(f.front()) && !blank(f.back()))))
+        return f;
     std::string q = "\"";
     for (char c : f) q += c == '"' ? std::string("\"\"") : std::string(1, c);
     return q + "\"";

@@ -335,6 +335,28 @@ TEST(SwingCsv, AwkwardValuesRoundTrip) {
     EXPECT_TRUE(same_bits(last.hk_ratio, 9.999999999999998));
 }
 
+// Found by fuzz/fuzz_swing_csv.cpp: a note or source ending in a tab or a carriage return, or beginning
+// with a tab, was written unquoted and read back trimmed (the tab) or cut (the CR taken for a CR LF end).
+TEST(SwingCsv, TextWithTabsAndCarriageReturnsRoundTrips) {
+    const std::vector<std::string> texts{"tab at the end\t", "\ttab first", "a CR\r", "CR\r inside", " both \t"};
+    std::vector<Observation> obs;
+    for (std::size_t i = 0; i < texts.size(); ++i) {
+        Observation o = ob(45.0 * static_cast<double>(i), 1.0);
+        o.note = texts[i];
+        o.source = texts[texts.size() - 1 - i];
+        obs.push_back(o);
+    }
+    const std::string text = write(obs);
+    EXPECT_NE(text.find("\"tab at the end\t\""), std::string::npos) << text;
+    EXPECT_NE(text.find("\"a CR\r\""), std::string::npos) << text;
+    const auto back = read(text);
+    ASSERT_EQ(back.size(), texts.size());
+    for (std::size_t i = 0; i < texts.size(); ++i) {
+        EXPECT_EQ(back[i].note, texts[i]) << i;
+        EXPECT_EQ(back[i].source, texts[texts.size() - 1 - i]) << i;
+    }
+}
+
 TEST(SwingCsv, WritesHkRatioOnlyWhenObserved) {
     std::vector<Observation> obs{ob(0, 1.5), ob(90, -2)};
     EXPECT_EQ(write(obs), "compass_course,deviation\n0,1.5\n90,-2\n");
