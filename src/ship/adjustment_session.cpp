@@ -59,7 +59,7 @@ std::string adjust_coefficients_text(const CoefficientsDeg& c) {
 std::string adjust_session_header(const AdjustOptions& o, const std::vector<CardinalPoint>& plan) {
     std::string h = std::string(adjust_session_magic) + "\n";
     h += "# One reading per line: HEADING READING [after READING] [check], or vfi RATIO (docs/adjustment.md).\n";
-    h += fmt::format("# option plan {}\n", adjust_plan_text(plan));
+    if (!plan.empty()) h += fmt::format("# option plan {}\n", adjust_plan_text(plan));  // none: the default plan
     if (o.lambda) h += fmt::format("# option lambda {}\n", *o.lambda);
     h += fmt::format("# option sigma {}\n", o.sigma_deg);
     h += fmt::format("# option prior {}\n", adjust_coefficients_text(o.prior));

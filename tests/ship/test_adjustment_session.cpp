@@ -125,6 +125,23 @@ TEST(AdjustSession, TheHeaderIsTheDocumentedText) {
     EXPECT_EQ(adjust_coefficients_text({0.5, -1.25, 0, 2, 1e-3}), "0.5,-1.25,0,2,0.001");
 }
 
+// Found by fuzz/fuzz_adjust_session.cpp: the header of a session with the default plan (an empty plan, as
+// the reader gives for a file without a plan line, an empty file among them) wrote "# option plan " with
+// nothing after it, which the reader refuses.
+TEST(AdjustSession, TheHeaderOfTheDefaultPlanReadsBack) {
+    AdjustOptions o;
+    o.sigma_deg = 0.5;
+    const std::string header = adjust_session_header(o, {});
+    EXPECT_EQ(header.find("# option plan"), std::string::npos) << header;
+    const AdjustSessionFile back = read_adjust_session(header + "N 356.5\n", "s.adj");
+    EXPECT_TRUE(back.plan.empty());
+    EXPECT_EQ(back.options.sigma_deg, 0.5);
+    ASSERT_EQ(back.readings.size(), 1u);
+    EXPECT_EQ(read_adjust_session(adjust_session_header(AdjustOptions{}, read_adjust_session("", "s.adj").plan), "s.adj")
+                  .plan.size(),
+              0u);
+}
+
 TEST(AdjustSession, HostileFilesAreRefusedWithTheLineAndTheField) {
     const std::string head = "# binnacle adjust session 1\n";
     EXPECT_EQ(caught("N 356.5\n"),

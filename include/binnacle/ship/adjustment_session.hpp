@@ -38,7 +38,8 @@ std::string adjust_plan_text(const std::vector<CardinalPoint>& plan);
 std::string adjust_coefficients_text(const CoefficientsDeg& c);
 
 /// The session file's header: the magic line, the comment, and an "# option NAME VALUE" line for each
-/// setting (newline-terminated).
+/// setting (newline-terminated); no plan line for an empty plan (the default plan, as the reader takes a
+/// file without one).
 std::string adjust_session_header(const AdjustOptions& options, const std::vector<CardinalPoint>& plan);
 
 /// What a session file holds.
