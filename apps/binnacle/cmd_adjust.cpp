@@ -84,6 +84,9 @@ LoadedSession load_session(const AdjustCliOptions& o) {
         if (errno == ENOENT) return s;
         throw InputError(fmt::format("cannot read: {}", std::strerror(errno)), o.session);
     }
+    // An empty file (made by hand to name the session) is a new session: its header is written first, or
+    // the readings appended to it would make a file the next run refuses.
+    if (st.st_size == 0) return s;
     s.exists = true;
     const AdjustSessionFile f = read_adjust_session(read_input(o.session, 4u << 20), o.session);
     const AdjustOptions& file = f.options;

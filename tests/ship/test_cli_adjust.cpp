@@ -75,6 +75,20 @@ TEST_F(AdjustCli, ASessionIsCreatedResumedAndKeepsItsSettings) {
     EXPECT_EQ(read_file("s.adj"), file);
 }
 
+// An empty session file (touch s.adj) was read as a session already started, so its header was never
+// written: the readings appended made a file the next run refused ("not a binnacle adjust session").
+TEST_F(AdjustCli, AnEmptySessionFileGetsItsHeaderAndResumes) {
+    write_file("empty.adj", "");
+    const RunResult first = bn({"adjust", "--session", "empty.adj", "--lambda", "0.9", "--step", "N 008.9"});
+    ASSERT_EQ(first.exit_code, 0) << first.describe();
+    const std::string file = read_file("empty.adj");
+    EXPECT_EQ(file.rfind("# binnacle adjust session 1\n", 0), 0u) << file;
+    EXPECT_NE(file.find("\nN 008.9\n"), std::string::npos) << file;
+    const RunResult second = bn({"adjust", "--session", "empty.adj", "--finish"});
+    ASSERT_EQ(second.exit_code, 0) << second.describe();
+    EXPECT_NE(second.err.find("resumed empty.adj with 1 step"), std::string::npos) << second.err;
+}
+
 TEST_F(AdjustCli, StandardInputTheReportAndDone) {
     // A whole round typed in, then the end-of-adjustment report (the end of the input ends the session).
     const std::string readings = "N 008.9\nE 073.8\n# a comment\n\nS 179.7\nW 269.2\nNE 040.2\nSE 134.6\ndone\n";
