@@ -1,5 +1,5 @@
-// libFuzzer target for the NMEA 0183 parser (binnacle/nmea/nmea.hpp). Built and run by scripts/fuzz with
-// clang++ -fsanitize=fuzzer,address,undefined; seed corpus in fuzz/corpus/, dictionary fuzz/nmea.dict.
+// Fuzz target: the NMEA 0183 parser (binnacle/nmea/nmea.hpp); seeds fuzz/corpus/ and the real logs,
+// dictionary fuzz/nmea.dict (docs/fuzzing.md).
 //
 // For each input (any bytes, libFuzzer hands them over in a heap block of exactly their size, so any read
 // past the end is an AddressSanitizer error):
@@ -9,7 +9,7 @@
 //   3. each line again with its checksum made good: the text between the start character and the first
 //      '*' (or the end), with `*hh` of its genuine checksum appended, in a stack buffer — so mutations
 //      reach the field parsers instead of dying at the checksum.
-// and it checks what must hold of every answer; a violation calls abort() (a crash libFuzzer reports):
+// and it checks what must hold of every answer (a violation throws InvariantBroken, fuzz_target.hpp):
 //   - every line is counted once: lines == parsed + refused; the reason is one of Reason's;
 //   - parsing is deterministic: the same line twice gives the same answer;
 //   - a parsed line starts with '$' or '!', fits the length limit, and every value is finite and within
@@ -20,43 +20,44 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <cstdlib>
 #include <string_view>
 #include <type_traits>
 #include <variant>
 
 #include "binnacle/nmea/nmea.hpp"
+#include "fuzz_target.hpp"
 
-namespace {
+namespace binnacle::fuzz::nmea_target {
 
 using namespace binnacle::nmea;
 
-void require(bool condition) {
-    if (!condition) std::abort();
-}
 
-void check_direction(const std::optional<double>& v) { require(!v || (std::isfinite(*v) && *v >= 0.0 && *v <= 360.0)); }
-void check_signed(const std::optional<double>& v, double limit) {
-    require(!v || (std::isfinite(*v) && std::fabs(*v) <= limit));
+void check_direction(const std::optional<double>& v) {
+    BINNACLE_FUZZ_REQUIRE(!v || (std::isfinite(*v) && *v >= 0.0 && *v <= 360.0));
 }
-void check_finite(const std::optional<double>& v) { require(!v || std::isfinite(*v)); }
-void check_nonnegative(const std::optional<double>& v) { require(!v || (std::isfinite(*v) && *v >= 0.0)); }
+void check_signed(const std::optional<double>& v, double limit) {
+    BINNACLE_FUZZ_REQUIRE(!v || (std::isfinite(*v) && std::fabs(*v) <= limit));
+}
+void check_finite(const std::optional<double>& v) { BINNACLE_FUZZ_REQUIRE(!v || std::isfinite(*v)); }
+void check_nonnegative(const std::optional<double>& v) {
+    BINNACLE_FUZZ_REQUIRE(!v || (std::isfinite(*v) && *v >= 0.0));
+}
 void check_time(const std::optional<UtcTime>& t) {
-    require(!t || (t->hour <= 23 && t->minute <= 59 && t->second >= 0.0 && t->second < 61.0));
+    BINNACLE_FUZZ_REQUIRE(!t || (t->hour <= 23 && t->minute <= 59 && t->second >= 0.0 && t->second < 61.0));
 }
 void check_date(const std::optional<Date>& d) {
     if (!d) return;
     constexpr int days[] = {31, 29, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
-    require(d->month >= 1 && d->month <= 12 && d->day >= 1 && d->day <= days[d->month - 1]);
+    BINNACLE_FUZZ_REQUIRE(d->month >= 1 && d->month <= 12 && d->day >= 1 && d->day <= days[d->month - 1]);
     const bool leap = (d->year % 4 == 0 && d->year % 100 != 0) || d->year % 400 == 0;
-    require(!(d->month == 2 && d->day == 29 && !leap));
+    BINNACLE_FUZZ_REQUIRE(!(d->month == 2 && d->day == 29 && !leap));
 }
 
 void check_sentence(const Sentence& sentence) {
     std::visit(
         [](const auto& s) {
             using T = std::decay_t<decltype(s)>;
-            for (const char c : s.talker.id) require((c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9'));
+            for (const char c : s.talker.id) BINNACLE_FUZZ_REQUIRE((c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9'));
             if constexpr (std::is_same_v<T, Hdg>) {
                 check_direction(s.heading_deg);
                 check_signed(s.deviation_deg, 180.0);
@@ -77,13 +78,13 @@ void check_sentence(const Sentence& sentence) {
                 check_time(s.time);
                 check_signed(s.latitude_deg, 90.0);
                 check_signed(s.longitude_deg, 180.0);
-                require(!s.fix_quality || *s.fix_quality <= 9);
-                require(!s.satellites || *s.satellites <= 99);
+                BINNACLE_FUZZ_REQUIRE(!s.fix_quality || *s.fix_quality <= 9);
+                BINNACLE_FUZZ_REQUIRE(!s.satellites || *s.satellites <= 99);
                 check_nonnegative(s.hdop);
                 check_finite(s.altitude_m);
                 check_finite(s.geoid_separation_m);
                 check_nonnegative(s.dgps_age_s);
-                require(!s.dgps_station || *s.dgps_station <= 1023);
+                BINNACLE_FUZZ_REQUIRE(!s.dgps_station || *s.dgps_station <= 1023);
             } else if constexpr (std::is_same_v<T, Vtg>) {
                 check_direction(s.course_true_deg);
                 check_direction(s.course_magnetic_deg);
@@ -92,13 +93,13 @@ void check_sentence(const Sentence& sentence) {
             } else if constexpr (std::is_same_v<T, Zda>) {
                 check_time(s.time);
                 check_date(s.date);
-                require(!s.zone_hours || (*s.zone_hours >= -13 && *s.zone_hours <= 13));
-                require(!s.zone_minutes || *s.zone_minutes <= 59);
+                BINNACLE_FUZZ_REQUIRE(!s.zone_hours || (*s.zone_hours >= -13 && *s.zone_hours <= 13));
+                BINNACLE_FUZZ_REQUIRE(!s.zone_minutes || *s.zone_minutes <= 59);
             } else if constexpr (std::is_same_v<T, Xdr>) {
-                require(s.count <= Xdr::capacity);
+                BINNACLE_FUZZ_REQUIRE(s.count <= Xdr::capacity);
                 for (const XdrMeasurement& m : s.view()) {
                     check_finite(m.value);
-                    require(m.name.size <= TransducerName::capacity);
+                    BINNACLE_FUZZ_REQUIRE(m.name.size <= TransducerName::capacity);
                 }
                 const XdrMagnetometer mag = magnetometer(s);
                 check_finite(mag.x), check_finite(mag.y), check_finite(mag.z), check_finite(mag.total);
@@ -114,20 +115,20 @@ constexpr ParserOptions kOptions[] = {{}, {.require_checksum = false}, {.max_len
 void check_line(std::string_view line, const ParserOptions& options) {
     const ParseResult r = parse_sentence(line, options);
     const ParseResult again = parse_sentence(line, options);
-    require(r.ok() == again.ok());
+    BINNACLE_FUZZ_REQUIRE(r.ok() == again.ok());
     if (!r.ok()) {
-        require(static_cast<std::size_t>(r.reason()) < reason_count);
-        require(again.reason() == r.reason());
-        require(!name(r.reason()).empty() && !describe(r.reason()).empty());
+        BINNACLE_FUZZ_REQUIRE(static_cast<std::size_t>(r.reason()) < reason_count);
+        BINNACLE_FUZZ_REQUIRE(again.reason() == r.reason());
+        BINNACLE_FUZZ_REQUIRE(!name(r.reason()).empty() && !describe(r.reason()).empty());
         return;
     }
-    require(r.type() == again.type());
+    BINNACLE_FUZZ_REQUIRE(r.type() == again.type());
     std::string_view body = line;
     if (!body.empty() && body.back() == '\n') body.remove_suffix(1);
     if (!body.empty() && body.back() == '\r') body.remove_suffix(1);
-    require(!body.empty() && (body[0] == '$' || body[0] == '!'));
-    require(options.max_length == 0 || body.size() + 2 <= options.max_length);
-    require(static_cast<std::size_t>(r.type()) < sentence_type_count);
+    BINNACLE_FUZZ_REQUIRE(!body.empty() && (body[0] == '$' || body[0] == '!'));
+    BINNACLE_FUZZ_REQUIRE(options.max_length == 0 || body.size() + 2 <= options.max_length);
+    BINNACLE_FUZZ_REQUIRE(static_cast<std::size_t>(r.type()) < sentence_type_count);
     check_sentence(r.sentence());
 }
 
@@ -148,10 +149,12 @@ std::string_view with_good_checksum(std::string_view line, std::array<char, 4096
     return {buffer.data(), body.size() + 4};
 }
 
-}  // namespace
+}  // namespace binnacle::fuzz::nmea_target
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    const std::string_view input(reinterpret_cast<const char*>(data), size);
+namespace binnacle::fuzz {
+
+void fuzz_nmea(std::string_view input) {
+    using namespace nmea_target;
     for (const ParserOptions& options : kOptions) check_line(input, options);
 
     std::array<char, 4096> buffer{};
@@ -162,8 +165,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             ++sentences;
             check_sentence(s);
         });
-        require(stats.lines == stats.parsed_total() + stats.refused_total());
-        require(stats.parsed_total() == sentences);
+        BINNACLE_FUZZ_REQUIRE(stats.lines == stats.parsed_total() + stats.refused_total());
+        BINNACLE_FUZZ_REQUIRE(stats.parsed_total() == sentences);
         std::uint64_t lines = 0;
         for_each_line(input, [&](std::string_view line) {
             ++lines;
@@ -171,7 +174,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             const std::string_view fixed = with_good_checksum(line, buffer);
             if (!fixed.empty()) check_line(fixed, options);
         });
-        require(lines == stats.lines);
+        BINNACLE_FUZZ_REQUIRE(lines == stats.lines);
     }
-    return 0;
 }
+
+}  // namespace binnacle::fuzz

@@ -173,7 +173,7 @@ ApiReply error_reply(int status, const std::string& message, std::optional<int> 
 
 ApiReply reply_for(const ApiCommand& c, const ProcessResult& r, const std::string& card_format) {
     // Ordered, so that the result keeps the command's own key order.
-    using json = nlohmann::ordered_json;
+    using ojson = nlohmann::ordered_json;
     if (r.timed_out) return error_reply(500, fmt::format("binnacle {} took too long and was stopped", c.path));
     if (r.truncated) return error_reply(500, fmt::format("binnacle {} wrote more than the server accepts", c.path));
     if (!r.exited)
@@ -195,13 +195,13 @@ ApiReply reply_for(const ApiCommand& c, const ProcessResult& r, const std::strin
             return {200, type, r.out};
         }
         case ApiOutput::lines: {
-            json a = json::array();
+            ojson a = ojson::array();
             std::size_t at = 0;
             while (at < r.out.size()) {
                 std::size_t end = r.out.find('\n', at);
                 if (end == std::string::npos) end = r.out.size();
                 if (end > at) {
-                    json line = json::parse(r.out.begin() + static_cast<std::ptrdiff_t>(at),
+                    ojson line = ojson::parse(r.out.begin() + static_cast<std::ptrdiff_t>(at),
                                             r.out.begin() + static_cast<std::ptrdiff_t>(end), nullptr, false);
                     if (line.is_discarded())
                         return error_reply(500, fmt::format("binnacle {} wrote a line that is not JSON", c.path));
@@ -209,14 +209,14 @@ ApiReply reply_for(const ApiCommand& c, const ProcessResult& r, const std::strin
                 }
                 at = end + 1;
             }
-            return {200, "application/json", dump(json{{"ok", true}, {"result", a}, {"messages", message_lines(r.err)}})};
+            return {200, "application/json", dump(ojson{{"ok", true}, {"result", a}, {"messages", message_lines(r.err)}})};
         }
         case ApiOutput::json:
             break;
     }
-    json result = json::parse(r.out, nullptr, false);
+    ojson result = ojson::parse(r.out, nullptr, false);
     if (result.is_discarded()) return error_reply(500, fmt::format("binnacle {} did not write JSON", c.path));
-    return {200, "application/json", dump(json{{"ok", true}, {"result", result}, {"messages", message_lines(r.err)}})};
+    return {200, "application/json", dump(ojson{{"ok", true}, {"result", result}, {"messages", message_lines(r.err)}})};
 }
 
 }  // namespace binnacle::cli
