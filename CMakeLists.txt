@@ -11,6 +11,7 @@ option(BINNACLE_WERROR "Treat compiler warnings as errors" OFF)
 option(BINNACLE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(BINNACLE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(BINNACLE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(BINNACLE_FUZZ "Build the libFuzzer targets (fuzz/; the fuzz preset, clang++ only)" OFF)
 option(BINNACLE_CLI_TESTS "Build the test suites that run the program (label cli); the asan preset has only those labelled sanitize" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -75,6 +76,7 @@ add_library(binnacle_cli_heavy OBJECT
   apps/binnacle/cmd_options.cpp
   apps/binnacle/option_table.cpp
   apps/binnacle/workbench_api.cpp
+  apps/binnacle/workbench_commands.cpp
   apps/binnacle/subprocess.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/web_assets.cpp
 )
@@ -133,6 +135,9 @@ if(BINNACLE_BUILD_TESTS)
 endif()
 if(BINNACLE_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(BINNACLE_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # Install: the program, the WMM data it reads, and the library as a CMake package (find_package(binnacle)
