@@ -6,12 +6,8 @@
 
 #include <fmt/format.h>
 
-<<<<<<< HEAD
 #include "binnacle/core/text.hpp"
-#include "option_table.hpp"
 
-=======
->>>>>>> fuzz
 namespace binnacle::cli {
 
 namespace {
