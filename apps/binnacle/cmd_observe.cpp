@@ -37,7 +37,8 @@ struct Common {
     std::string source, note, append, output;
     bool json = false;
 
-    void add_to(CLI::App& cmd, bool date_option) {
+    /// `note_default`: what the method writes in the note column when --note is not given, in words.
+    void add_to(CLI::App& cmd, bool date_option, const char* note_default) {
         cmd.add_option("--compass-course", compass_course,
                        "the compass course KK steered (read at the lubber line) when observing, e.g. 045")
             ->required();
@@ -53,7 +54,7 @@ struct Common {
         cmd.add_option("--hk-ratio", hk_ratio, "H_k/H measured on the same course (kept in the line for actualize)")
             ->check(finite_range(0.01, 10.0));
         cmd.add_option("--source", source, "how δ was found, for the line's source column (default: the method)");
-        cmd.add_option("--note", note, "free text for the line's note column (default: time and position)");
+        cmd.add_option("--note", note, fmt::format("free text for the line's note column (default: {})", note_default));
         cmd.add_option("--append", append,
                        "append the observation to this swing file (created if absent; checked first, written "
                        "atomically)")->check(names_file());
@@ -227,7 +228,7 @@ Runner add_observe_sun(CLI::App& parent) {
     cmd->add_option("--m-tilt", o->m_tilt,
                     "standard error of the azimuth circle's level, degrees: adds m·tan(altitude) (default 0.5)")
         ->check(finite_range(0.0, 10.0));
-    o->c.add_to(*cmd, false);
+    o->c.add_to(*cmd, false, "the method, the time and the position");
     describe(*cmd,
              "  binnacle observe sun --lat 54°30'N --lon 18°40'E --time 2026-06-21T05:10:00Z \\\n"
              "      --compass-bearing 071.5 --compass-course 045 --variation WMM\n"
@@ -305,7 +306,7 @@ Runner add_observe_amplitude(CLI::App& parent) {
                     "standard error of judging the theoretical moment (refraction), degrees of altitude (default "
                     "0.15)")
         ->check(finite_range(0.0, 5.0));
-    o->c.add_to(*cmd, false);
+    o->c.add_to(*cmd, false, "the method, the date and the position");
     describe(*cmd,
              "  binnacle observe amplitude --lat 54°30'N --lon 18°40'E --time 2026-06-21T02:30Z \\\n"
              "      --compass-bearing 047 --compass-course 045 --variation WMM\n");
@@ -384,7 +385,7 @@ Runner add_observe_leading_line(CLI::App& parent) {
     cmd->add_option("--lat", o->lat, "own latitude (optional: the line's direction at the ship, and a check)");
     cmd->add_option("--lon", o->lon, "own longitude (with --lat)");
     add_bearing_errors(*cmd, *o, true, "2, surveyed marks");
-    o->c.add_to(*cmd, true);
+    o->c.add_to(*cmd, true, "the line's bearing, or its marks' positions");
     describe(*cmd,
              "  binnacle observe leading-line --front 54°24.30'N,18°40.10'E --rear 54°23.95'N,18°39.20'E \\\n"
              "      --compass-bearing 238.5 --compass-course 238 --variation 6.9E\n"
@@ -456,7 +457,7 @@ Runner add_observe_bearing(CLI::App& parent) {
     obj->excludes(ais);
     cmd->add_option("--compass-bearing", o->compass_bearing, "compass bearing of the object, e.g. 123.5")->required();
     add_bearing_errors(*cmd, *o, true, "5; 20 for an AIS target");
-    o->c.add_to(*cmd, true);
+    o->c.add_to(*cmd, true, "the object's position and your own");
     describe(*cmd,
              "  binnacle observe bearing --lat 54°28.0'N --lon 18°42.0'E --object 54°24.3'N,18°40.1'E \\\n"
              "      --compass-bearing 198 --compass-course 270 --variation WMM\n"
@@ -546,7 +547,7 @@ Runner add_observe_heading(CLI::App& parent, HeadingKind kind) {
             ->check(finite_range(0.0, 10.0));
     cmd->add_option("--lat", o->lat, "latitude (needed for --variation WMM)");
     cmd->add_option("--lon", o->lon, "longitude (needed for --variation WMM)");
-    o->c.add_to(*cmd, true);
+    o->c.add_to(*cmd, true, "the method, and --date when given");
     describe(*cmd, kind == HeadingKind::gyro
                        ? "  binnacle observe gyro --gyro-heading 047.5 --gyro-error \"0.5 high\" --compass-course 045 \\\n"
                          "      --variation WMM --lat 54.5 --lon 18.7 --date 2026-05-01\n"
