@@ -397,7 +397,7 @@ Runner add_adjust(CLI::App& app) {
                        ->check(finite_range(0.01, 10))
                        ->capture_default_str();
     o->prior_opt = cmd->add_option("--prior", o->prior,
-                                   "coefficients A,B,C,D,E expected before the first reading, degrees (default 0; e.g. "
+                                   "coefficients A,B,C,D,E expected before the first reading, degrees (default 0,0,0,0,0; e.g. "
                                    "the last adjustment's)");
     o->limit_opt = cmd->add_option("--limit", o->limit, "the Register's limit of the residual deviation, degrees")
                        ->check(finite_range(0.1, 30))
