@@ -110,7 +110,7 @@ Runner add_correct(CLI::App& app) {
     field->excludes(at);
     cmd->add_option("--date", o->date, "with --at: the swing's date, YYYY-MM-DD or a decimal year (default today)")
         ->needs(at);
-    cmd->add_option("--data-dir", o->data_dir, "with --at: directory of wmm2025.wmm (default: the shipped data)")
+    cmd->add_option("--data-dir", o->data_dir, "with --at: directory of wmm2025.wmm (default $BINNACLE_DATA, else the shipped data)")
         ->needs(at)->check(names_file());
     cmd->add_option("--correctors", o->correctors,
                     "the correctors as they were during the swing: JSON (examples/correctors.json), or - for stdin")

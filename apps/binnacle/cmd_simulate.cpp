@@ -195,7 +195,7 @@ Runner add_simulate(CLI::App& app) {
                     "with --nmea: prefix each line with its UTC time: iso (2026-06-01T12:00:00.100Z), unix "
                     "(1780315200.100) or none (default: the file's \"timestamps\", else iso)");
     cmd->add_option("--truth", o->truth, "with --nmea: also write the truth, one CSV row a second (atomically)")->check(names_file());
-    cmd->add_option("--data-dir", o->data_dir, "with --nmea: the directory of the WMM files (default: the shipped data)")->check(names_file());
+    cmd->add_option("--data-dir", o->data_dir, "with --nmea: the directory of the WMM files (default $BINNACLE_DATA, else the shipped data)")->check(names_file());
     for (const char* other : {"--ship", "--coefficients", "--lambda", "--H", "--Z", "--courses", "--step", "--magnetic",
                               "--noise-deviation", "--noise-hk", "--no-hk", "--json"})
         nmea->excludes(cmd->get_option(other));
