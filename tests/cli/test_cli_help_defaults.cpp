@@ -379,6 +379,9 @@ std::vector<Exempt> exempt() {
         {"accuracy", "--threads", "all cores: the results do not depend on it (tests/single_course check this)"},
         {"nmea", "source", "UDP port 10110 by default: NmeaSourceSpec.ParsesWhatUsersWrite"},
         {"nmea", "--compass", "the standard compass of the vessel: the record tests (find_compass)"},
+        {"nmea", "--strict-length", "a flag whose absence is the stated default (up to 164 characters, those over 82 "
+                                    "counted): NmeaFraming.LongerLinesUpTo164ByDefaultCountedOver82, golden "
+                                    "opt.nmea.strict-length"},
         {"latitude", "--induced-fraction", "no value gives the bracket: HelpDefaults.TheBracketIsBothEnds checks it"},
         {"serve", "--port", "a server: HelpDefaults.TheServerListensWhereItsHelpSays checks it"},
         {"serve", "--bind", "a server: HelpDefaults.TheServerListensWhereItsHelpSays checks it"},
