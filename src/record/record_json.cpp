@@ -1,12 +1,16 @@
 // Export and import of the compass record as JSON (docs/record.md §Export).
 #include <cmath>
+#include <optional>
 #include <set>
+#include <stdexcept>
+#include <string>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "binnacle/core/error.hpp"
 #include "binnacle/core/json_input.hpp"
+#include "binnacle/core/text.hpp"
 #include "binnacle/record/record.hpp"
 #include "binnacle/version.hpp"
 
@@ -19,6 +23,27 @@ constexpr const char* format_name = "binnacle-record";
 constexpr int format_version = 1;
 
 json opt(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+
+/// The first string of `j` (depth first, in key order) that is not UTF-8, as its path ("vessels[0].name")
+/// and the offending byte's escape and offset; nullopt when every string is UTF-8 (JSON can carry it).
+std::optional<std::string> first_text_not_utf8(const json& j, const std::string& path) {
+    if (j.is_string()) {
+        const auto& text = j.get_ref<const std::string&>();
+        for (std::size_t i = 0; i < text.size();) {
+            const Utf8Char c = decode_utf8(text, i);
+            if (!c.valid)
+                return fmt::format("{} (byte {}: {})", path, i, quote_input(std::string_view(text).substr(i, 1)));
+            i += c.length;
+        }
+    } else if (j.is_object()) {
+        for (const auto& [k, v] : j.items())
+            if (auto bad = first_text_not_utf8(v, path.empty() ? k : path + "." + k)) return bad;
+    } else if (j.is_array()) {
+        for (std::size_t i = 0; i < j.size(); ++i)
+            if (auto bad = first_text_not_utf8(j[i], fmt::format("{}[{}]", path, i))) return bad;
+    }
+    return std::nullopt;
+}
 json opt(const std::optional<int>& v) { return v ? json(*v) : json(nullptr); }
 
 json adjustment_json(const Adjustment& a) {
@@ -265,6 +290,14 @@ std::string Record::export_json(std::optional<std::int64_t> vessel_id) const {
     }
     if (!found) throw InputError("no such vessel in the record", "--vessel");
     json root = {{"format", format_name}, {"format_version", format_version}, {"vessels", vs}};
+    // Text stored by another program (binnacle refuses it on the way in) may not be UTF-8, which JSON
+    // cannot carry: refuse the export, naming the text, rather than replace or drop a byte of the record.
+    if (const auto bad = first_text_not_utf8(root, ""))
+        throw std::runtime_error(fmt::format(
+            "the record holds text that is not UTF-8 at {}, which JSON cannot carry; binnacle never stores "
+            "such text, so another program wrote it: correct it in the SQLite file, or export the other "
+            "vessels one by one with --vessel",
+            *bad));
     return root.dump(2) + "\n";
 }
 

@@ -669,6 +669,25 @@ TEST_F(CliRecord, StoredTextWithControlsIsPrintedEscaped) {
     EXPECT_EQ(parse_json(js.out, js.describe())["name"], "Exa\xE2\x80\xAEmple");
 }
 
+TEST_F(CliRecord, ExportRefusesStoredTextThatIsNotUtf8NamingIt) {
+    // JSON cannot carry a byte that is not UTF-8: the export fails (exit 1), naming the text and the byte,
+    // and writes nothing, rather than replace or drop a byte of the record.
+    populate();
+    {
+        RawDb raw(db(), true);
+        raw.exec("UPDATE compass SET make = CAST(X'43FF50' AS TEXT) WHERE vessel_id = "  // C 0xFF P
+                 "(SELECT id FROM vessel WHERE imo = '9074729')");
+    }
+    spit(file("old.json"), "old\n");
+    const ProcResult r = bn({"export", "--db", db(), "-o", file("old.json")});
+    EXPECT_EQ(r.exit_code, 1) << r.describe();
+    EXPECT_TRUE(r.out.empty()) << r.describe();
+    EXPECT_NE(r.err.find("not UTF-8 at vessels["), std::string::npos) << r.describe();
+    EXPECT_NE(r.err.find("].compasses[0].make (byte 1: \\xff)"), std::string::npos) << r.describe();
+    EXPECT_EQ(r.err.find("json.exception"), std::string::npos) << r.describe();
+    EXPECT_TRUE(file_holds(file("old.json"), "old\n"));
+}
+
 TEST_F(CliRecord, HostileStringsRefusedInAnImport) {
     const std::string before = populate();
     const json fresh = fresh_export();
