@@ -60,13 +60,20 @@ Json parse_strict(const std::string& text, const std::string& source, const Json
         // The whole text: trailing garbage is a parse error.
         j = strictness.refuse_duplicate_keys ? Json::parse(text, callback) : Json::parse(text);
     } catch (const nlohmann::json::exception& e) {
-        throw InputError(fmt::format("not valid JSON ({})", e.what()), source);
+        throw InputError(fmt::format("not valid JSON ({})", json_parser_message(e.what())), source);
     }
     if (!duplicate.empty()) throw InputError("the key is given twice in one object", source, 0, duplicate.substr(0, 60));
     return j;
 }
 
 }  // namespace
+
+std::string json_parser_message(std::string_view what) {
+    // "[json.exception.KIND.ID] MESSAGE": the tag names nlohmann's class and number, nothing for a user.
+    if (what.rfind("[json.exception.", 0) == 0)
+        if (const auto end = what.find("] "); end != std::string_view::npos) what.remove_prefix(end + 2);
+    return std::string(what);
+}
 
 nlohmann::json parse_json(const std::string& text, const std::string& source, const JsonStrictness& strictness) {
     return parse_strict<nlohmann::json>(text, source, strictness);

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "binnacle/core/error.hpp"
+#include "binnacle/core/json_input.hpp"
 #include "binnacle/core/swing_csv.hpp"
 
 namespace binnacle {
@@ -20,7 +21,7 @@ ObservationFile read_observation_json(const std::string& text, const std::string
         // first version, and it stays so.
         j = nlohmann::json::parse(text);
     } catch (const nlohmann::json::exception& e) {
-        throw InputError(fmt::format("not valid JSON: {}", e.what()), name);
+        throw InputError(fmt::format("not valid JSON: {}", json_parser_message(e.what())), name);
     }
     if (!j.is_object()) throw InputError("expected the JSON object of binnacle observe --json", name);
     auto number = [&](const char* key, bool required) -> std::optional<double> {

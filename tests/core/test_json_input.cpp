@@ -43,7 +43,16 @@ TEST(JsonInput, BadTextIsAnInputErrorNamingTheSource) {
         const std::string msg = refusal(bad);
         EXPECT_EQ(msg.rfind("ship.json: not valid JSON (", 0), 0u) << "[" << bad << "] -> " << msg;
         EXPECT_EQ(msg.back(), ')') << msg;
+        EXPECT_EQ(msg.find("json.exception"), std::string::npos) << "the parser's class tag shows: " << msg;
     }
+}
+
+TEST(JsonInput, TheParsersMessageWithoutItsTag) {
+    EXPECT_EQ(refusal("1e400"), "ship.json: not valid JSON (number overflow parsing '1e400')");
+    EXPECT_EQ(binnacle::json_parser_message("[json.exception.parse_error.101] parse error at line 1, column 2: x"),
+              "parse error at line 1, column 2: x");
+    EXPECT_EQ(binnacle::json_parser_message("no tag here"), "no tag here");
+    EXPECT_EQ(binnacle::json_parser_message("[json.exception.unclosed"), "[json.exception.unclosed");
 }
 
 TEST(JsonInput, DuplicateKeysOnlyWhenAsked) {

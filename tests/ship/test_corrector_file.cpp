@@ -160,7 +160,7 @@ TEST(CorrectorFile, HostileCorrectorFilesNameTheFileTheKeyAndTheReason) {
     EXPECT_EQ(correctors_error(R"({"bar": {"side": "forward", "length_m": 3.5}})"),
               "bad.json: field 'bar.length_m': must be a number from 0 to 3 m");
     EXPECT_EQ(correctors_error(R"({"bar": {"side": "forward", "length_m": 1e400}})"),
-              "bad.json: not valid JSON ([json.exception.out_of_range.406] number overflow parsing '1e400')");
+              "bad.json: not valid JSON (number overflow parsing '1e400')");
     EXPECT_EQ(correctors_error(R"({"bar": {"side": "none", "length_m": 0.2}})"),
               "bad.json: field 'bar.length_m': a bar of non-zero length must be \"forward\" or \"aft\"");
     EXPECT_EQ(correctors_error(R"({"heeling_magnet": {"count": 1, "depth_m": 0.4, "red_ends": "up", "extra": 1}})"),
@@ -199,7 +199,7 @@ TEST(CorrectorFile, HostileGeometryFilesNameTheFileTheKeyAndTheReason) {
               "geo.json: field 'bar_max_length_m': the longest bar the holder takes must be > 0 m");
     EXPECT_EQ(geometry_error(R"({"bar_constant_m2": 2})"), "geo.json: field 'bar_constant_m2': must be a number from 0 to 1 m²");
     EXPECT_EQ(geometry_error(R"({"bar_constant_m2": 1e999})"),
-              "geo.json: not valid JSON ([json.exception.out_of_range.406] number overflow parsing '1e999')");
+              "geo.json: not valid JSON (number overflow parsing '1e999')");
     EXPECT_EQ(geometry_error(R"({"wrong": 1})").rfind("geo.json: field 'wrong': unknown key (expected magnet_moment_Am2, ", 0), 0u);
     EXPECT_EQ(geometry_error(R"({"b_tray": {"max_count": 1}, "b_tray": {"max_count": 2}})"),
               "geo.json: field 'b_tray': the key is given twice in one object");

@@ -98,9 +98,9 @@ TEST(ShipFile, HostileFilesNameTheFileTheKeyAndTheReason) {
     EXPECT_EQ(error_of(R"({"P": true})"), "ship.json: field 'P': must be a number");
     // A number beyond a double is not JSON to the parser; an infinity in a JSON value is not finite.
     EXPECT_EQ(error_of(R"({"P": 1e999})"),
-              "ship.json: not valid JSON ([json.exception.out_of_range.406] number overflow parsing '1e999')");
+              "ship.json: not valid JSON (number overflow parsing '1e999')");
     EXPECT_EQ(error_of(R"({"Z": -1e400})"),
-              "ship.json: not valid JSON ([json.exception.out_of_range.406] number overflow parsing '-1e400')");
+              "ship.json: not valid JSON (number overflow parsing '-1e400')");
     for (const char* key : {"P", "Z", "k"}) {
         nlohmann::ordered_json j;
         j[key] = std::numeric_limits<double>::infinity();

@@ -235,12 +235,12 @@ TEST(VoyageFile, HostileFilesNameTheFileTheKeyAndTheReason) {
               "v.json: field 'track': must be a string");
     EXPECT_EQ(error_of(R"({"ship": {"P": 1e999}, "start": {"time": "2026-06-01T04:00:00Z", "lat": 54, "lon": 18},
                           "legs": [{"course_deg": 0, "speed_kn": 10, "duration_s": 60}]})"),
-              "v.json: not valid JSON ([json.exception.out_of_range.406] number overflow parsing '1e999')");
+              "v.json: not valid JSON (number overflow parsing '1e999')");
     {
         std::string text = small_voyage().dump();  // a number beyond a double
         text.replace(text.find("\"duration_s\":300"), 16, "\"duration_s\":1e400");
         EXPECT_EQ(error_of(text),
-                  "v.json: not valid JSON ([json.exception.out_of_range.406] number overflow parsing '1e400')");
+                  "v.json: not valid JSON (number overflow parsing '1e400')");
     }
     EXPECT_EQ(broken([](json& j) { j["colour"] = "red"; }).rfind("v.json: field 'colour': unknown key (known: name, ", 0), 0u);
 }

@@ -71,7 +71,7 @@ TEST(ObservationFile, HostileFilesNameTheKey) {
     EXPECT_EQ(caught_json(R"({"compass_course": 45, "deviation": 1, "lon": -181})"),
               "obs.json: field 'lon': a longitude lies in [−180, 180]");
     EXPECT_EQ(caught_json(R"({"compass_course": 45, "deviation": 1, "source": 3})"), "obs.json: field 'source': not a string");
-    EXPECT_EQ(caught_json("{\"compass_course\": 4").rfind("obs.json: not valid JSON: [json.exception.parse_error", 0), 0u);
+    EXPECT_EQ(caught_json("{\"compass_course\": 4").rfind("obs.json: not valid JSON: parse error at line 1", 0), 0u);
     try {
         (void)read_observation_csv("compass_course,deviation\n000,1E\n090,2W\n", "two.csv");
         ADD_FAILURE() << "two observations accepted";

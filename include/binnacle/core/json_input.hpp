@@ -10,6 +10,7 @@
 #include <initializer_list>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -25,6 +26,11 @@ struct JsonStrictness {
     int max_nesting = 0;
     std::string kind = "JSON file";
 };
+
+/// nlohmann-json's exception text without its "[json.exception.parse_error.101] " tag, for a message:
+/// "parse error at line 2, column 1: syntax error while parsing object key - unexpected end of input; …",
+/// "number overflow parsing '1e400'".
+std::string json_parser_message(std::string_view what);
 
 /// `text` as one JSON value. Throws InputError("not valid JSON (PARSER'S MESSAGE)", source) for a syntax error,
 /// trailing text, invalid UTF-8 or a number out of range; nothing of nlohmann's escapes.
