@@ -27,9 +27,10 @@ binnacle_fuzz_target(observation_file LINK binnacle::single_course)
 binnacle_fuzz_target(analysis_file LINK binnacle::core)
 binnacle_fuzz_target(record_import LINK binnacle::record)
 # The mapping is apps/binnacle/workbench_api.cpp alone (the command table, workbench_commands.cpp, needs the
-# whole program): fmt, nlohmann-json and the process runner's result type.
+# whole program): fmt, nlohmann-json, the process runner's result type and core's quote_input (the error
+# replies escape the request's text).
 binnacle_fuzz_target(workbench SOURCES ${PROJECT_SOURCE_DIR}/apps/binnacle/workbench_api.cpp
-  LINK binnacle::system fmt::fmt nlohmann_json::nlohmann_json)
+  LINK binnacle::core binnacle::system fmt::fmt nlohmann_json::nlohmann_json)
 target_include_directories(fuzz_workbench PRIVATE ${PROJECT_SOURCE_DIR}/apps/binnacle)
 
 get_property(binnacle_fuzz_targets GLOBAL PROPERTY BINNACLE_FUZZ_TARGETS)
