@@ -70,7 +70,14 @@ void fuzz_swing_csv(std::string_view input) {
 
     // What the writer writes, the reader reads back to the same values.
     std::ostringstream out;
-    write_swing_csv(out, observations);
+    try {
+        write_swing_csv(out, observations);
+    } catch (const InputError& e) {
+        // Only a line too long to read back is refused (a note's quotes doubled), and nothing is written.
+        BINNACLE_FUZZ_REQUIRE(std::string_view(e.what()).find("would be longer than") != std::string_view::npos);
+        BINNACLE_FUZZ_REQUIRE(out.str().empty());
+        return;
+    }
     std::vector<Observation> again;
     BINNACLE_FUZZ_REQUIRE(accepted([&] { again = read(out.str()); }));
     BINNACLE_FUZZ_REQUIRE(again.size() == observations.size());

@@ -286,8 +286,19 @@ std::string header_text(const std::vector<Column>& cols) {
 
 void write_swing_csv(std::ostream& out, const std::vector<Observation>& obs) {
     const std::vector<Column> cols = columns_for(obs);
+    // Every line first, so that nothing is written when one would be longer than the reader takes (a
+    // note's quotes are doubled: a note the reader took can come out too long).
+    std::vector<std::string> rows;
+    rows.reserve(obs.size());
+    for (std::size_t i = 0; i < obs.size(); ++i) {
+        rows.push_back(row_text(obs[i], cols));
+        if (rows.back().size() > swing_csv_max_line)
+            throw InputError(fmt::format("observation {}'s line would be longer than {} bytes (its note or source, "
+                                         "quoted): the file could not be read back",
+                                         i + 1, swing_csv_max_line));
+    }
     out << header_text(cols) << '\n';
-    for (const auto& o : obs) out << row_text(o, cols) << '\n';
+    for (const auto& r : rows) out << r << '\n';
 }
 
 std::string swing_csv_header(const Observation& o) { return header_text(columns_for({o})); }

@@ -112,6 +112,32 @@ TEST(SwingCsv, ReadsEverythingAFriendlyFileMayContain) {
     EXPECT_EQ(obs[3].note, "y");
 }
 
+TEST(SwingCsv, AWrittenLineTheReaderWouldRefuseIsNotWritten) {
+    // A note of 2 100 quotes is written quoted, each quote doubled: 4 202 bytes with the enclosing pair,
+    // past the reader's 4 096. The writer refuses it, naming the observation, and writes nothing (found
+    // by the swing_csv fuzz target: fuzz/regressions/swing_csv/note-quotes-doubled-past-the-line-limit.csv).
+    Observation ok, long_note;
+    ok.compass_course_deg = 10;
+    long_note.compass_course_deg = 20;
+    long_note.note = std::string(2100, '"');
+    std::ostringstream out;
+    try {
+        binnacle::write_swing_csv(out, {ok, long_note});
+        FAIL() << "written:\n" << out.str().substr(0, 200);
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("observation 2's line would be longer than 4096 bytes"), std::string::npos)
+            << e.what();
+    }
+    EXPECT_TRUE(out.str().empty());
+    // 2 000 quotes come out at 4 002 bytes and read back.
+    long_note.note = std::string(2000, '"');
+    binnacle::write_swing_csv(out, {ok, long_note});
+    std::istringstream in(out.str());
+    const auto back = binnacle::read_swing_csv(in, "written");
+    ASSERT_EQ(back.size(), 2u);
+    EXPECT_EQ(back[1].note, long_note.note);
+}
+
 TEST(SwingCsv, KeepsTheSourceColumn) {
     const auto obs = read("compass_course,deviation,source,note\n000,1.5E,leading line,swung at dawn\n090,2W,sun,\n");
     ASSERT_EQ(obs.size(), 2u);
