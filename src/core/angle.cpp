@@ -214,6 +214,32 @@ std::string format_number(double v, int decimals, bool plus) {
     return s;
 }
 
+std::string exact_decimal(double v) {
+    if (!std::isfinite(v)) throw DomainError("exact_decimal: the value is not finite");
+    if (v == 0.0) return "0";
+    std::string s = fmt::format("{}", v);  // shortest round-trip text (fmt's Dragonbox)
+    const std::size_t e = s.find_first_of("eE");
+    if (e == std::string::npos) return s;
+    const int exponent = std::stoi(s.substr(e + 1));
+    std::string mantissa = s.substr(0, e);
+    const bool negative = mantissa[0] == '-';
+    if (negative) mantissa.erase(0, 1);
+    // mantissa is "D" or "D.DDD": its digits, and the position of the point after the first of them.
+    std::string digits;
+    for (char c : mantissa)
+        if (c != '.') digits.push_back(c);
+    const long point = 1 + static_cast<long>(exponent);  // digits before the point
+    std::string out;
+    if (point <= 0) {
+        out = "0." + std::string(static_cast<std::size_t>(-point), '0') + digits;
+    } else if (point >= static_cast<long>(digits.size())) {
+        out = digits + std::string(static_cast<std::size_t>(point) - digits.size(), '0');
+    } else {
+        out = digits.substr(0, static_cast<std::size_t>(point)) + "." + digits.substr(static_cast<std::size_t>(point));
+    }
+    return negative ? "-" + out : out;
+}
+
 std::string format_course(Course c, int decimals) {
     decimals = clamp_decimals(decimals);
     std::string s = fmt::format("{:0{}.{}f}", c.degrees(), decimals > 0 ? 4 + decimals : 3, decimals);

@@ -226,20 +226,6 @@ std::vector<Observation> read_swing_csv(std::istream& in, const std::string& sou
     return out;
 }
 
-namespace {
-/// The shortest text that reads back to the same double, but never in exponent notation (the reader
-/// refuses exponents: "3.5E" is 3.5° east). Values that would need an exponent (|v| < 1e-4 or so) are
-/// written fixed to 20 decimals: exact to 1e-20, far below any deviation or ratio that matters.
-std::string plain(double v) {
-    if (v == 0.0) return "0";
-    std::string s = fmt::format("{}", v);
-    if (s.find_first_of("eE") == std::string::npos) return s;
-    s = fmt::format("{:.20f}", v);
-    while (s.back() == '0') s.pop_back();
-    if (s.back() == '.') s.pop_back();
-    return s;
-}
-}  // namespace
 
 namespace {
 /// The columns write_swing_csv uses for these observations, in its order.
@@ -255,10 +241,10 @@ std::vector<Column> columns_for(const std::vector<Observation>& obs) {
 
 std::string field_text(const Observation& o, Column c) {
     switch (c) {
-        case Column::compass_course: return plain(o.compass_course_deg);
-        case Column::deviation: return plain(o.deviation_deg);
-        case Column::hk_ratio: return o.has_hk_ratio ? plain(o.hk_ratio) : std::string();
-        case Column::m_deviation: return o.has_m_deviation ? plain(o.m_deviation_deg) : std::string();
+        case Column::compass_course: return exact_decimal(o.compass_course_deg);
+        case Column::deviation: return exact_decimal(o.deviation_deg);
+        case Column::hk_ratio: return o.has_hk_ratio ? exact_decimal(o.hk_ratio) : std::string();
+        case Column::m_deviation: return o.has_m_deviation ? exact_decimal(o.m_deviation_deg) : std::string();
         case Column::source: return csv_field(o.source);
         case Column::note: return csv_field(o.note);
     }

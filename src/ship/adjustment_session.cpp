@@ -53,18 +53,19 @@ std::string adjust_plan_text(const std::vector<CardinalPoint>& plan) {
 }
 
 std::string adjust_coefficients_text(const CoefficientsDeg& c) {
-    return fmt::format("{},{},{},{},{}", c.A, c.B, c.C, c.D, c.E);
+    return fmt::format("{},{},{},{},{}", exact_decimal(c.A), exact_decimal(c.B), exact_decimal(c.C), exact_decimal(c.D),
+                       exact_decimal(c.E));
 }
 
 std::string adjust_session_header(const AdjustOptions& o, const std::vector<CardinalPoint>& plan) {
     std::string h = std::string(adjust_session_magic) + "\n";
     h += "# One reading per line: HEADING READING [after READING] [check], or vfi RATIO (docs/adjustment.md).\n";
     if (!plan.empty()) h += fmt::format("# option plan {}\n", adjust_plan_text(plan));  // none: the default plan
-    if (o.lambda) h += fmt::format("# option lambda {}\n", *o.lambda);
-    h += fmt::format("# option sigma {}\n", o.sigma_deg);
+    if (o.lambda) h += fmt::format("# option lambda {}\n", exact_decimal(*o.lambda));
+    h += fmt::format("# option sigma {}\n", exact_decimal(o.sigma_deg));
     h += fmt::format("# option prior {}\n", adjust_coefficients_text(o.prior));
-    h += fmt::format("# option limit {}\n", o.limit_deg);
-    h += fmt::format("# option tolerance {}\n", o.tolerance_deg);
+    h += fmt::format("# option limit {}\n", exact_decimal(o.limit_deg));
+    h += fmt::format("# option tolerance {}\n", exact_decimal(o.tolerance_deg));
     h += fmt::format("# option hemisphere {}\n", o.z_sign > 0 ? "north" : "south");
     if (o.spheres != SphereLine::automatic) h += fmt::format("# option spheres {}\n", to_string(o.spheres));
     return h;

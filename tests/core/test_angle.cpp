@@ -1,5 +1,6 @@
 // angle.hpp: parsing of the navigator's notation, the wrapping functions, the value types' arithmetic and
 // the formatting rules of docs/conventions.md. Every expectation here is a hand-computed literal.
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -252,6 +253,32 @@ TEST(AngleTypes, CourseArithmeticFollowsTheConventions) {
 // ---------------------------------------------------------------------------------------------------------
 // Formatting
 // ---------------------------------------------------------------------------------------------------------
+
+// Found by the fuzzers (swing_csv, adjust_session): a writer printed 1.5e-30 as "0" or "1.5e-30", and its
+// reader (which takes "3.5E" for 3.5° east, so no exponents) refused the file or read another number.
+TEST(AngleFormat, ExactDecimalReadsBackToTheSameDoubleWithoutAnExponent) {
+    EXPECT_EQ(binnacle::exact_decimal(0.0), "0");
+    EXPECT_EQ(binnacle::exact_decimal(-0.0), "0");
+    EXPECT_EQ(binnacle::exact_decimal(1.25), "1.25");
+    EXPECT_EQ(binnacle::exact_decimal(-3.5), "-3.5");
+    EXPECT_EQ(binnacle::exact_decimal(1.5e-7), "0.00000015");
+    EXPECT_EQ(binnacle::exact_decimal(-2e-5), "-0.00002");
+    EXPECT_EQ(binnacle::exact_decimal(1e21), "1000000000000000000000");
+    EXPECT_EQ(binnacle::exact_decimal(1.25e17), "125000000000000000");
+    EXPECT_THROW((void)binnacle::exact_decimal(std::nan("")), binnacle::DomainError);
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> mantissa(-10.0, 10.0);
+    std::uniform_int_distribution<int> exponent(-1075, 1019);  // subnormals to near the largest double
+    for (int i = 0; i < 20000; ++i) {
+        const double v = std::ldexp(mantissa(rng), exponent(rng));
+        const std::string s = binnacle::exact_decimal(v);
+        ASSERT_EQ(s.find_first_of("eE"), std::string::npos) << s;
+        double back = 0;
+        const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), back, std::chars_format::fixed);
+        ASSERT_TRUE(ec == std::errc() && p == s.data() + s.size()) << s;
+        ASSERT_EQ(back, v) << s;
+    }
+}
 
 TEST(AngleFormat, FormatNumberNeverPrintsNegativeZero) {
     EXPECT_EQ(binnacle::format_number(1.25, 2), "1.25");

@@ -86,6 +86,12 @@ using Variation = Correction;
 /// A plain fixed-point number that never prints "-0.00": "1.25", "+1.25" with `plus`.
 std::string format_number(double v, int decimals, bool plus = false);
 
+/// The shortest decimal text that reads back (strtod) to exactly `v`, but never in exponent notation:
+/// the readers of Binnacle's own files refuse exponents ("3.5E" is 3.5° east), so a value that fmt
+/// would print as "1.5e-07" is written "0.00000015", the same digits with the point moved, hence the
+/// same double. `v` must be finite. Used by every writer whose file a Binnacle reader reads back.
+std::string exact_decimal(double v);
+
 /// "045.0°" (three-digit degrees, as courses are spoken); decimals in [0, 6].
 std::string format_course(Course c, int decimals = 1);
 /// "3.5°E", "2.0°W", "0.0°" -- the navigator's notation; decimals in [0, 6]. A value that rounds to

@@ -31,8 +31,7 @@ inline constexpr std::size_t swing_csv_max_rows = 100000;
 std::vector<Observation> read_swing_csv(std::istream& in, const std::string& source);
 
 /// Writes a swing in the same format, each value in the shortest text that reads back to the same double
-/// (so a simulated swing round-trips exactly), never in exponent notation: a value that would need one
-/// (below about 1e-4) is written fixed to 20 decimals, exact to 1e-20. hk_ratio is written when any
+/// (exact_decimal: so a simulated swing round-trips exactly), never in exponent notation. hk_ratio is written when any
 /// observation has it, source and note when any observation has them (quoted where needed). Throws
 /// InputError, writing nothing, when a line would be longer than swing_csv_max_line (the reader's limit):
 /// a note the reader took can grow past it when its quotes are doubled.
