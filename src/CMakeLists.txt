@@ -34,7 +34,8 @@ endfunction()
 # GeoPosition).
 binnacle_subsystem(core
   SOURCES error.cpp angle.cpp calendar.cpp coefficients.cpp least_squares.cpp model.cpp analysis.cpp table.cpp
-          conversion.cpp swing_csv.cpp json_input.cpp analysis_file.cpp coefficient_list.cpp text.cpp
+          conversion.cpp csv_line.cpp swing_csv.cpp gnss_swing.cpp gnss_legs_csv.cpp json_input.cpp analysis_file.cpp
+          coefficient_list.cpp text.cpp
   LINK PUBLIC fmt::fmt nlohmann_json::nlohmann_json PRIVATE Eigen3::Eigen)
 
 # The operating system's I/O the rest shares: the atomic file write (temporary file, fsync, rename) and the
@@ -97,7 +98,7 @@ binnacle_subsystem(monitor
 # Simulations for teaching and verification: the simulated adjuster, the verification study, the voyage and
 # its file (JSON).
 binnacle_subsystem(simulation
-  SOURCES simulated_adjuster.cpp study.cpp voyage.cpp voyage_track.cpp voyage_truth.cpp voyage_file.cpp
+  SOURCES simulated_adjuster.cpp study.cpp voyage.cpp voyage_track.cpp voyage_truth.cpp voyage_file.cpp gnss_legs.cpp
   DEPENDS core single_course ship sea nmea
   LINK PRIVATE ${GeographicLib_LIBRARIES} nlohmann_json::nlohmann_json)
 target_include_directories(binnacle_simulation PRIVATE ${GeographicLib_INCLUDE_DIRS})

@@ -13,64 +13,15 @@
 
 #include "binnacle/core/angle.hpp"
 #include "binnacle/core/error.hpp"
+#include "csv_line.hpp"
 
 namespace binnacle {
 namespace {
 
-std::string_view trim(std::string_view s) {
-    while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-    while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
-    if (s.size() >= 2 && s.front() == '"' && s.back() == '"') s = s.substr(1, s.size() - 2);
-    return s;
-}
-
-/// Splits a CSV line (RFC 4180 quoting: a field in double quotes may hold commas, "" is one quote).
-/// Throws InputError for an unterminated quote.
-std::vector<std::string> split(std::string_view line) {
-    std::vector<std::string> out;
-    std::size_t i = 0;
-    for (;;) {
-        while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
-        std::string field;
-        if (i < line.size() && line[i] == '"') {
-            ++i;
-            for (;;) {
-                if (i >= line.size()) throw InputError("a quoted field is not closed");
-                if (line[i] == '"') {
-                    if (i + 1 < line.size() && line[i + 1] == '"') {
-                        field += '"';
-                        i += 2;
-                        continue;
-                    }
-                    ++i;
-                    break;
-                }
-                field += line[i++];
-            }
-            while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
-            if (i < line.size() && line[i] != ',') throw InputError("text after a closing quote");
-        } else {
-            const std::size_t comma = line.find(',', i);
-            field = std::string(trim(line.substr(i, comma == std::string_view::npos ? std::string_view::npos : comma - i)));
-            i = comma == std::string_view::npos ? line.size() : comma;
-        }
-        out.push_back(std::move(field));
-        if (i >= line.size()) break;
-        ++i;  // the comma
-    }
-    return out;
-}
-
-/// A field for CSV output: quoted when it holds a comma, a quote or a carriage return, or begins or ends
-/// with a blank (space or tab): what the reader would otherwise split, trim or take for a CR LF line end.
-std::string csv_field(const std::string& f) {
-    const auto blank = [](char c) { return c == ' ' || c == '\t'; };
-    if (f.find_first_of(",\"\r") == std::string::npos && (f.empty() || (!blank(f.front()) && !blank(f.back()))))
-        return f;
-    std::string q = "\"";
-    for (char c : f) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return q + "\"";
-}
+using detail::csv_field;
+using detail::csv_split;
+using detail::csv_trim;
+using detail::read_csv_lines;
 
 std::string shown(std::string_view s) {
     if (s.size() > 40) return fmt::format("\"{}...\"", s.substr(0, 40));
@@ -109,38 +60,8 @@ constexpr const char* column_names[] = {"compass_course", "deviation", "hk_ratio
 std::vector<Observation> read_swing_csv(std::istream& in, const std::string& source) {
     std::vector<Observation> out;
     std::vector<Column> columns;
-    std::string buf(swing_csv_max_line + 2, '\0');
-    long line_no = 0;
     bool header_seen = false;
-    while (true) {
-        in.getline(buf.data(), static_cast<std::streamsize>(buf.size()));
-        const auto got = static_cast<std::size_t>(in.gcount());
-        if (in.bad()) throw InputError("read error", source, line_no + 1);
-        if (got == 0 && in.eof()) break;
-        ++line_no;
-        if (in.fail() && !in.eof())
-            throw InputError(fmt::format("line longer than {} bytes: this is not a swing file", swing_csv_max_line),
-                             source, line_no);
-        std::string_view line(buf.data(), got > 0 && !in.eof() ? got - 1 : got);  // without the '\n'
-        if (line.size() > swing_csv_max_line)
-            throw InputError(fmt::format("line longer than {} bytes: this is not a swing file", swing_csv_max_line),
-                             source, line_no);
-        if (line.find('\0') != std::string_view::npos)
-            throw InputError("NUL byte in the line: this is not a text file", source, line_no);
-        if (line_no == 1 && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);
-        if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-        const std::string_view bare = trim(line);
-        const bool last = in.eof();
-        if (bare.empty() || bare.front() == '#') {
-            if (last) break;
-            continue;
-        }
-        std::vector<std::string> fields;
-        try {
-            fields = split(line);
-        } catch (const InputError& e) {
-            throw e.with_context(source, line_no, "");
-        }
+    read_csv_lines(in, source, swing_csv_max_line, "a swing file", [&](long line_no, std::vector<std::string>& fields) {
         if (!header_seen) {
             header_seen = true;
             bool has_kk = false, has_dev = false;
@@ -171,8 +92,7 @@ std::vector<Observation> read_swing_csv(std::istream& in, const std::string& sou
                                              "(missing: {})",
                                              !has_kk ? "compass_course" : "deviation"),
                                  source, line_no);
-            if (last) break;
-            continue;
+            return;
         }
         if (fields.size() != columns.size())
             throw InputError(fmt::format("{} field{} where the header has {}", fields.size(),
@@ -219,8 +139,7 @@ std::vector<Observation> read_swing_csv(std::istream& in, const std::string& sou
             }
         }
         out.push_back(o);
-        if (last) break;
-    }
+    });
     if (!header_seen) throw InputError("empty input: expected the header compass_course,deviation[,hk_ratio]", source);
     if (out.empty()) throw InputError("no observations after the header", source);
     return out;
@@ -318,10 +237,10 @@ std::string append_to_swing_csv(const std::string& existing, const Observation& 
     for (std::size_t i = 0; i < lines.size(); ++i) {
         std::string_view l = lines[i];
         if (i == 0 && l.substr(0, 3) == "\xEF\xBB\xBF") l.remove_prefix(3);
-        const std::string_view bare = trim(l);
+        const std::string_view bare = csv_trim(l);
         if (bare.empty() || bare.front() == '#') continue;
         header_index = i;
-        for (const auto& f : split(l)) {
+        for (const auto& f : csv_split(l)) {
             std::string name = f;
             std::transform(name.begin(), name.end(), name.begin(), [](unsigned char ch) { return std::tolower(ch); });
             for (int c = 0; c < 6; ++c)
@@ -337,7 +256,7 @@ std::string append_to_swing_csv(const std::string& existing, const Observation& 
     std::string out;
     for (std::size_t i = 0; i < lines.size(); ++i) {
         std::string l = lines[i];
-        const std::string_view bare = trim(l);
+        const std::string_view bare = csv_trim(l);
         const bool data = i > header_index && !bare.empty() && bare.front() != '#';
         if (i == header_index)
             for (Column c : added) l += std::string(",") + column_names[static_cast<int>(c)];

@@ -1,0 +1,133 @@
+// The legs of a GNSS swing as CSV (docs/gnss-swing.md, "The legs file").
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "binnacle/core/angle.hpp"
+#include "binnacle/core/error.hpp"
+#include "binnacle/core/gnss_swing.hpp"
+#include "binnacle/core/text.hpp"
+#include "csv_line.hpp"
+
+namespace binnacle {
+namespace {
+
+enum class LegColumn { compass_course, cog, sog, n, cog_sd, sog_sd, variation, note };
+constexpr const char* leg_column_names[] = {"compass_course", "cog", "sog", "n", "cog_sd", "sog_sd", "variation", "note"};
+constexpr int leg_column_count = 8;
+
+double leg_number(std::string_view f, const char* what) {
+    double v = 0;
+    const char* end = f.data() + f.size();
+    const auto [p, ec] = std::from_chars(f.data(), end, v, std::chars_format::fixed);
+    if (f.empty() || ec != std::errc() || p != end || !std::isfinite(v))
+        throw InputError(fmt::format("{} is not a number ({})", quote_input(f), what));
+    return v;
+}
+
+}  // namespace
+
+std::vector<GnssLeg> read_gnss_legs_csv(std::istream& in, const std::string& source) {
+    std::vector<GnssLeg> out;
+    std::vector<LegColumn> columns;
+    bool header_seen = false;
+    detail::read_csv_lines(in, source, gnss_legs_csv_max_line, "a GNSS legs file",
+                           [&](long line_no, std::vector<std::string>& fields) {
+        if (!header_seen) {
+            header_seen = true;
+            for (const std::string& f : fields) {
+                std::string name = f;
+                std::transform(name.begin(), name.end(), name.begin(), [](unsigned char ch) { return std::tolower(ch); });
+                int k = 0;
+                while (k < leg_column_count && name != leg_column_names[k]) ++k;
+                if (k == leg_column_count)
+                    throw InputError(fmt::format("unknown column {} (known: compass_course, cog, sog, n, cog_sd, sog_sd, "
+                                                 "variation, note)",
+                                                 quote_input(f)),
+                                     source, line_no);
+                const auto col = static_cast<LegColumn>(k);
+                if (std::find(columns.begin(), columns.end(), col) != columns.end())
+                    throw InputError(fmt::format("column {} appears twice", quote_input(f)), source, line_no);
+                columns.push_back(col);
+            }
+            for (LegColumn needed : {LegColumn::compass_course, LegColumn::cog, LegColumn::sog})
+                if (std::find(columns.begin(), columns.end(), needed) == columns.end())
+                    throw InputError(fmt::format("the header must name the columns compass_course, cog and sog "
+                                                 "(missing: {})",
+                                                 leg_column_names[static_cast<int>(needed)]),
+                                     source, line_no);
+            return;
+        }
+        if (fields.size() != columns.size())
+            throw InputError(fmt::format("{} field{} where the header has {}", fields.size(),
+                                         fields.size() == 1 ? "" : "s", columns.size()),
+                             source, line_no);
+        if (out.size() >= gnss_legs_csv_max_rows)
+            throw InputError(fmt::format("more than {} legs: this is not a swing", gnss_legs_csv_max_rows), source,
+                             line_no);
+        GnssLeg leg;
+        leg.line = line_no;
+        for (std::size_t i = 0; i < fields.size(); ++i) {
+            const std::string_view f = detail::csv_trim(fields[i]);
+            try {
+                switch (columns[i]) {
+                    case LegColumn::compass_course:
+                        if (f.empty()) throw InputError("empty: every leg needs the compass course steered");
+                        leg.compass_course_deg = Course::parse(f).degrees();
+                        break;
+                    case LegColumn::cog:
+                        if (f.empty()) throw InputError("empty: every leg needs its course over ground");
+                        leg.cog_deg = Course::parse(f).degrees();
+                        break;
+                    case LegColumn::sog:
+                        leg.sog_kn = leg_number(f, "the speed over ground in knots, such as 6.2");
+                        if (!(leg.sog_kn > 0.0 && leg.sog_kn <= 60.0))
+                            throw InputError(fmt::format("{} kn is not a speed over ground of a leg under way (more "
+                                                         "than 0, at most 60 kn)",
+                                                         quote_input(f)));
+                        break;
+                    case LegColumn::n: {
+                        if (f.empty()) break;
+                        const double n = leg_number(f, "the number of samples of the leg's means, such as 120");
+                        if (!(n >= 1.0 && n <= 1e6 && n == std::floor(n)))
+                            throw InputError(fmt::format("{} is not a whole number of samples from 1 to 1000000",
+                                                         quote_input(f)));
+                        leg.n = static_cast<int>(n);
+                        break;
+                    }
+                    case LegColumn::cog_sd:
+                        if (f.empty()) break;
+                        leg.cog_sd_deg = leg_number(f, "the COG samples' standard deviation in degrees, such as 1.5");
+                        if (!(*leg.cog_sd_deg > 0.0 && *leg.cog_sd_deg <= 90.0))
+                            throw InputError(fmt::format("{} is not a standard deviation of COG (more than 0, at most 90°)",
+                                                         quote_input(f)));
+                        break;
+                    case LegColumn::sog_sd:
+                        if (f.empty()) break;
+                        leg.sog_sd_kn = leg_number(f, "the SOG samples' standard deviation in knots, such as 0.08");
+                        if (!(*leg.sog_sd_kn > 0.0 && *leg.sog_sd_kn <= 10.0))
+                            throw InputError(fmt::format("{} is not a standard deviation of SOG (more than 0, at most 10 kn)",
+                                                         quote_input(f)));
+                        break;
+                    case LegColumn::variation:
+                        if (f.empty()) break;
+                        leg.variation_deg = Correction::parse(f).degrees();
+                        break;
+                    case LegColumn::note:
+                        leg.note = fields[i];
+                        break;
+                }
+            } catch (const InputError& e) {
+                throw e.with_context(source, line_no, leg_column_names[static_cast<int>(columns[i])]);
+            }
+        }
+        out.push_back(std::move(leg));
+    });
+    if (!header_seen) throw InputError("empty input: expected the header compass_course,cog,sog", source);
+    if (out.empty()) throw InputError("no legs after the header", source);
+    return out;
+}
+
+}  // namespace binnacle
