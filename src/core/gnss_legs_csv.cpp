@@ -18,12 +18,18 @@ enum class LegColumn { compass_course, cog, sog, n, cog_sd, sog_sd, variation, n
 constexpr const char* leg_column_names[] = {"compass_course", "cog", "sog", "n", "cog_sd", "sog_sd", "variation", "note"};
 constexpr int leg_column_count = 8;
 
+/// A field quoted for a message: escaped (core/text.hpp) and cut at 40 bytes.
+std::string shown(std::string_view f) {
+    if (f.size() > 40) return fmt::format("\"{}...\" ({} bytes)", quote_input(f.substr(0, 40)), f.size());
+    return fmt::format("\"{}\"", quote_input(f));
+}
+
 double leg_number(std::string_view f, const char* what) {
     double v = 0;
     const char* end = f.data() + f.size();
     const auto [p, ec] = std::from_chars(f.data(), end, v, std::chars_format::fixed);
     if (f.empty() || ec != std::errc() || p != end || !std::isfinite(v))
-        throw InputError(fmt::format("{} is not a number ({})", quote_input(f), what));
+        throw InputError(fmt::format("{} is not a number ({})", shown(f), what));
     return v;
 }
 
@@ -45,11 +51,11 @@ std::vector<GnssLeg> read_gnss_legs_csv(std::istream& in, const std::string& sou
                 if (k == leg_column_count)
                     throw InputError(fmt::format("unknown column {} (known: compass_course, cog, sog, n, cog_sd, sog_sd, "
                                                  "variation, note)",
-                                                 quote_input(f)),
+                                                 shown(f)),
                                      source, line_no);
                 const auto col = static_cast<LegColumn>(k);
                 if (std::find(columns.begin(), columns.end(), col) != columns.end())
-                    throw InputError(fmt::format("column {} appears twice", quote_input(f)), source, line_no);
+                    throw InputError(fmt::format("column {} appears twice", shown(f)), source, line_no);
                 columns.push_back(col);
             }
             for (LegColumn needed : {LegColumn::compass_course, LegColumn::cog, LegColumn::sog})
@@ -86,14 +92,14 @@ std::vector<GnssLeg> read_gnss_legs_csv(std::istream& in, const std::string& sou
                         if (!(leg.sog_kn > 0.0 && leg.sog_kn <= 60.0))
                             throw InputError(fmt::format("{} kn is not a speed over ground of a leg under way (more "
                                                          "than 0, at most 60 kn)",
-                                                         quote_input(f)));
+                                                         shown(f)));
                         break;
                     case LegColumn::n: {
                         if (f.empty()) break;
                         const double n = leg_number(f, "the number of samples of the leg's means, such as 120");
                         if (!(n >= 1.0 && n <= 1e6 && n == std::floor(n)))
                             throw InputError(fmt::format("{} is not a whole number of samples from 1 to 1000000",
-                                                         quote_input(f)));
+                                                         shown(f)));
                         leg.n = static_cast<int>(n);
                         break;
                     }
@@ -102,14 +108,14 @@ std::vector<GnssLeg> read_gnss_legs_csv(std::istream& in, const std::string& sou
                         leg.cog_sd_deg = leg_number(f, "the COG samples' standard deviation in degrees, such as 1.5");
                         if (!(*leg.cog_sd_deg > 0.0 && *leg.cog_sd_deg <= 90.0))
                             throw InputError(fmt::format("{} is not a standard deviation of COG (more than 0, at most 90°)",
-                                                         quote_input(f)));
+                                                         shown(f)));
                         break;
                     case LegColumn::sog_sd:
                         if (f.empty()) break;
                         leg.sog_sd_kn = leg_number(f, "the SOG samples' standard deviation in knots, such as 0.08");
                         if (!(*leg.sog_sd_kn > 0.0 && *leg.sog_sd_kn <= 10.0))
                             throw InputError(fmt::format("{} is not a standard deviation of SOG (more than 0, at most 10 kn)",
-                                                         quote_input(f)));
+                                                         shown(f)));
                         break;
                     case LegColumn::variation:
                         if (f.empty()) break;

@@ -317,10 +317,14 @@ GnssSwing gnss_swing(std::span<const GnssLeg> legs, const GnssSwingOptions& o) {
     out.unknowns = kUnknowns;
     const int dof = out.equations - out.unknowns;
     const double chi2 = fit.system.r.squaredNorm();
+    // The standard errors: the stated errors', scaled up when the legs scatter more than those state, never
+    // down. The legs' errors have two kinds of degrees of freedom (along the heading about m − 3, across it
+    // about m − 5: 5 and 3 for an 8-leg swing), too few to scale one kind by the other's scatter, so a
+    // scatter smaller than stated is taken as luck, not as better instruments (docs/gnss-swing.md §4).
     double scale = 1.0;
     if (dof > 0) {
         out.scatter_ratio = std::sqrt(chi2 / dof);
-        scale = *out.scatter_ratio;
+        scale = std::max(1.0, *out.scatter_ratio);
     }
     const Eigen::Matrix<double, kUnknowns, kUnknowns> cov = scale * scale * fit.normal_inverse;
     auto sd = [&](int k) { return std::sqrt(std::max(0.0, cov(k, k))); };
@@ -371,7 +375,7 @@ GnssSwing gnss_swing(std::span<const GnssLeg> legs, const GnssSwingOptions& o) {
         r.m_deviation_deg = rad_to_deg(std::sqrt(starboard(psi).dot(leg * starboard(psi))) / V);
         r.drift_angle_deg = rad_to_deg(wrap_pi(deg_to_rad(legs[i].cog_deg) - psi));
         r.whitened = std::sqrt(fit.system.leg_chi2[i]);
-        r.flagged = fit.system.leg_chi2[i] > flag_chi2 * std::max(1.0, scale * scale) ? true : false;
+        r.flagged = fit.system.leg_chi2[i] > flag_chi2 * scale * scale;
         ss += r.residual_deg * r.residual_deg;
         Residual res;
         res.compass_course_deg = r.compass_course_deg;
@@ -481,7 +485,7 @@ GnssSwingMonteCarlo gnss_swing_monte_carlo(std::span<const GnssLeg> legs, const 
     if (runs < 2 || runs > 1000000) throw InputError("the Monte Carlo needs between 2 and 1 000 000 runs");
     std::mt19937_64 rng(seed);
     std::normal_distribution<double> z;
-    const double scale = fitted.scatter_ratio.value_or(1.0);
+    const double scale = std::max(1.0, fitted.scatter_ratio.value_or(1.0));
     const Coefficients c = fitted.swing.coefficients;
     const Vec2 cur(fitted.current.east_kn, fitted.current.north_kn);
     const double V = fitted.speed_kn;

@@ -27,10 +27,12 @@ std::vector<SimulatedGnssLeg> simulate_gnss_legs(const GnssSwingScenario& s) {
         const double yaw_phase = phase(rng);
         double se = 0, sn = 0, psi_s = 0, psi_c = 0;
         std::vector<double> cog, sog;
+        // The ship steadied on the compass course (with the leg's steering error), then yawing about that
+        // magnetic heading (the helmsman holds the compass course on average; the yaw is small and symmetric).
+        const SimulatedHeading steady = on_compass_course(s.ship, s.field, std::fmod(kk + dkk + 4.0 * pi, 2.0 * pi));
         for (int k = 0; k < n; ++k) {
             const double yaw = deg_to_rad(s.yaw_amplitude_deg) * std::sin(2.0 * pi * k / s.yaw_period_s + yaw_phase);
-            const double shown = kk + dkk + yaw;  // the compass heading of the moment
-            const SimulatedHeading h = on_compass_course(s.ship, s.field, std::fmod(shown + 4.0 * pi, 2.0 * pi));
+            const SimulatedHeading h = on_magnetic_course(s.ship, s.field, std::fmod(steady.magnetic_course_rad + yaw + 4.0 * pi, 2.0 * pi));
             const double psi = h.magnetic_course_rad + var;
             const double speed = s.speed_kn + dv + s.speed_harmonic_kn * std::cos(psi - deg_to_rad(s.speed_harmonic_toward_deg));
             const double leeway = deg_to_rad(s.leeway_deg) * std::sin(deg_to_rad(s.wind_from_deg) - psi);

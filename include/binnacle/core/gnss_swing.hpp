@@ -117,8 +117,8 @@ struct GnssSwing {
     std::vector<GnssLegResult> legs;       ///< in input order
     int equations = 0, unknowns = 0;       ///< 2 per leg (+1 with a reference); c, V, A…E
     /// √(χ²/(equations − unknowns)): the scatter against what the legs' errors expect (1 when they are
-    /// right); the standard errors are scaled by it (a posteriori, as analyze does). Absent with no
-    /// degrees of freedom.
+    /// right). The standard errors are the stated errors' (first order), multiplied by this ratio when it
+    /// is above 1, never divided (docs/gnss-swing.md). Absent with no degrees of freedom.
     std::optional<double> scatter_ratio;
     int iterations = 0;
     std::optional<GnssReferenceCheck> reference_check;
@@ -151,8 +151,8 @@ struct VelocityCircle {
 VelocityCircle fit_velocity_circle(std::span<const GnssLeg> legs);
 
 /// The Monte Carlo check of gnss_swing's standard errors: `runs` swings with the legs' velocities and
-/// compass courses redrawn from their stated errors about the fitted circle and curve (the reference too),
-/// each fitted again. The spreads, to set beside GnssSwing's first-order standard errors.
+/// compass courses redrawn from their stated errors (times the scatter ratio when above 1) about the
+/// fitted circle and curve (the reference too), each fitted again. The spreads, to set beside GnssSwing's first-order standard errors.
 struct GnssSwingMonteCarlo {
     int runs = 0;
     int failed = 0;                   ///< runs whose fit was refused

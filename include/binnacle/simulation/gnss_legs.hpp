@@ -2,9 +2,9 @@
 // in a current, its GNSS receiver sampled once a second, each leg reduced to its means as an adjuster
 // would (docs/gnss-swing.md). The referee of gnss_swing's tests, and what `binnacle simulate gnss` prints.
 //
-// On each 1-s sample of leg i the ship heads ψ = KK' + δ(KK') + var, KK' = KKᵢ + yaw(t) the compass heading
-// of the moment (the ship's own field from the Poisson simulator: on_compass_course), and moves over the
-// ground at
+// On each leg the ship is steadied on its compass course KKᵢ (plus the leg's steering error) by the Poisson
+// simulator (on_compass_course: magnetic heading θᵢ), then yaws about it; on each 1-s sample it heads
+// ψ = θᵢ + yaw(t) + var and moves over the ground at
 //     g = Vᵢ(ψ)·u(ψ − α(ψ)) + cᵢ + noise,
 // Vᵢ(ψ) = V + ΔVᵢ + a·cos(ψ − toward) (the speed through the water: a leg's own offset, a change with the
 // heading), α(ψ) = α₀·sin(wind_from − ψ) the leeway (to port with the wind on the starboard side), cᵢ the
