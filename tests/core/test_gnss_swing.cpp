@@ -210,7 +210,8 @@ TEST(GnssSwing, AReferenceThatAgreesIsAcceptedAndOneThatDoesNotIsFlagged) {
 TEST(GnssSwing, ASpeedThatChangesWithTheHeadingGoesIntoTheCurrentAndBUnseen) {
     // docs/gnss-swing.md: V(ψ) = V + a·cos(ψ − t) is, along the heading, the same as a current a·u(t) more,
     // and that current's part across the heading is a first harmonic the fit puts into B and C:
-    // ΔB ≈ (a/V)·sin t, ΔC ≈ (a/V)·cos t radians. With t = 0°: the current 0.1 kn further north, B +0.95°.
+    // the heading wrong by (a/V)·sin(ψ − t): ΔB ≈ (a/V) cos t, ΔC ≈ −(a/V) sin t radians. With t = 0°: the
+    // current 0.1 kn further north, B +0.95°.
     GnssSwingScenario s = example();
     s.velocity_noise_kn = 0;
     s.yaw_amplitude_deg = 0;
