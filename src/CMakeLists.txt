@@ -62,7 +62,7 @@ binnacle_subsystem(ship
 # lines on WGS84 geodesics, heading references, B and C with the magnetic latitude.
 binnacle_subsystem(sea
   SOURCES geomagnetism.cpp field_uncertainty.cpp sun.cpp bearing.cpp heading_reference.cpp observation.cpp latitude.cpp
-          latitude_study.cpp
+          latitude_study.cpp known_current.cpp
   DEPENDS core
   LINK PRIVATE ${GeographicLib_LIBRARIES} PkgConfig::ERFA Eigen3::Eigen)
 target_include_directories(binnacle_sea PRIVATE ${GeographicLib_INCLUDE_DIRS})

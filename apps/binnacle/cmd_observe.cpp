@@ -13,6 +13,8 @@
 #include <fmt/format.h>
 
 #include "binnacle/core/angle.hpp"
+#include "binnacle/core/calendar.hpp"
+#include "binnacle/sea/known_current.hpp"
 #include "binnacle/sea/bearing.hpp"
 #include "binnacle/sea/field_uncertainty.hpp"
 #include "binnacle/sea/geomagnetism.hpp"
@@ -500,6 +502,8 @@ struct HeadingOptions {
     Common c;
     std::string lat, lon, reference, gyro_error = "0";
     double m_compass = 0.5, m_reference = -1, sog = -1, min_speed = 4, drift = 1.0, sog_noise = 0.1;
+    std::string current, current_from, time;
+    double leeway = 0.5, max_current_age = 3.0, max_current_distance = 10.0;
 };
 
 std::optional<GeoPosition> optional_position(const HeadingOptions& o) {
@@ -537,6 +541,28 @@ Runner add_observe_heading(CLI::App& parent, HeadingKind kind) {
             ->check(finite_range(0.0, 30.0));
         cmd->add_option("--sog-noise", o->sog_noise, "GNSS velocity noise, knots (default 0.1)")
             ->check(finite_range(0.0, 10.0));
+        auto* from = cmd->add_option("--current-from", o->current_from,
+                                     "take the current out of the COG: the last velocity-circle fit, the JSON of "
+                                     "binnacle swing gnss --json (refused when older than --max-current-age or further "
+                                     "than --max-current-distance); - for stdin")
+                         ->check(names_file());
+        cmd->add_option("--current", o->current,
+                        "take this current out of the COG: SET,DRIFT[,SD], where it sets (degrees true), its drift and "
+                        "the drift's standard error in knots (default 0.2), e.g. 070,0.8,0.1")
+            ->excludes(from);
+        cmd->add_option("--time", o->time,
+                        "when the COG was read, ISO 8601 UTC, e.g. 2026-12-22T10:00:00Z (default now): the fit's age "
+                        "is reckoned from it");
+        cmd->add_option("--max-current-age", o->max_current_age,
+                        "hours a velocity-circle fit stays the present current (default 3)")
+            ->check(finite_range(0.01, 1000.0));
+        cmd->add_option("--max-current-distance", o->max_current_distance,
+                        "nautical miles a velocity-circle fit stays the current here (default 10; checked when "
+                        "--lat/--lon are given)")
+            ->check(finite_range(0.01, 10000.0));
+        cmd->add_option("--m-leeway", o->leeway,
+                        "standard error allowed for the leeway once the current is taken out, degrees (default 0.5)")
+            ->check(finite_range(0.0, 30.0));
     }
     cmd->add_option("--m-compass", o->m_compass, "standard error of reading the compass heading, degrees (default 0.5)")
         ->check(finite_range(0.0, 10.0));
@@ -553,7 +579,10 @@ Runner add_observe_heading(CLI::App& parent, HeadingKind kind) {
                          "      --variation WMM --lat 54.5 --lon 18.7 --date 2026-05-01\n"
                    : kind == HeadingKind::gnss
                        ? "  binnacle observe gnss --gnss-heading 047.2 --compass-course 045 --variation 6.9E --json\n"
-                       : "  binnacle observe cog --cog 048 --sog 12.5 --compass-course 045 --variation 6.9E\n");
+                       : "  binnacle observe cog --cog 048 --sog 12.5 --compass-course 045 --variation 6.9E\n"
+                         "  binnacle swing gnss legs.csv --variation 6.9E --time 2026-12-22T09:30:00Z --json > circle.json\n"
+                         "  binnacle observe cog --cog 052 --sog 6.1 --compass-course 045 --variation 6.9E \\\n"
+                         "      --current-from circle.json --time 2026-12-22T10:15:00Z\n");
     return [o, kind]() {
         Result r;
         const char* ref_option = kind == HeadingKind::gyro ? "--gyro-heading" : kind == HeadingKind::gnss ? "--gnss-heading" : "--cog";
@@ -571,6 +600,16 @@ Runner add_observe_heading(CLI::App& parent, HeadingKind kind) {
         q.cog.min_speed_kn = o->min_speed;
         q.cog.drift_deg = o->drift;
         q.cog.sog_noise_kn = o->sog_noise;
+        q.cog.leeway_deg = o->leeway;
+        if (!o->current.empty()) q.cog.current = with_option("--current", [&] { return parse_current(o->current); });
+        if (!o->current_from.empty()) {
+            q.cog.current = read_current_fit_json(read_input(o->current_from), display_name(o->current_from));
+            q.current_is_fit = true;
+        }
+        q.at_unix_s = o->time.empty() ? calendar::now_unix_seconds()
+                                      : with_option("--time", [&] { return unix_seconds(parse_utc_time(o->time)); });
+        q.position = pos;
+        q.current_limits = {o->max_current_age, o->max_current_distance};
         q.date = o->c.date;
         HeadingObservationResult h;
         if (kind == HeadingKind::gyro) {
@@ -590,9 +629,21 @@ Runner add_observe_heading(CLI::App& parent, HeadingKind kind) {
             r.details = {{"gnss_heading", ref}};
         } else {
             r.details = {{"cog", ref}, {"sog", o->sog}, {"m_drift", o->drift}, {"sog_noise", o->sog_noise}};
-            r.lines.push_back(fmt::format("course over ground {} at {} kn stands in for the true heading: current and "
-                                          "leeway go straight into the deviation",
-                                          format_course(Course::from_degrees(ref), 1), format_number(o->sog, 1)));
+            if (q.cog.current) {
+                const KnownCurrent& c = *q.cog.current;
+                r.details["current"] = {{"east_kn", c.east_kn}, {"north_kn", c.north_kn}, {"east_sd_kn", c.east_sd_kn},
+                                        {"north_sd_kn", c.north_sd_kn}, {"source", c.source}};
+                r.details["m_leeway"] = o->leeway;
+                r.details.erase("m_drift");
+                r.lines.push_back(fmt::format("course over ground {} at {} kn less the current ({}): true heading {}; "
+                                              "the leeway goes into the deviation",
+                                              format_course(Course::from_degrees(ref), 1), format_number(o->sog, 1),
+                                              c.source, format_course(Course::from_degrees(h.heading.true_heading_deg), 2)));
+            } else {
+                r.lines.push_back(fmt::format("course over ground {} at {} kn stands in for the true heading: current and "
+                                              "leeway go straight into the deviation",
+                                              format_course(Course::from_degrees(ref), 1), format_number(o->sog, 1)));
+            }
         }
         r.r = h.result;
         r.position = pos;

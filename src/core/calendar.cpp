@@ -96,4 +96,8 @@ std::chrono::sys_days today_utc() noexcept {
     return std::chrono::floor<std::chrono::days>(std::chrono::system_clock::now());
 }
 
+double now_unix_seconds() noexcept {
+    return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
 }  // namespace binnacle::calendar

@@ -27,10 +27,7 @@
 namespace binnacle::nmea {
 namespace {
 
-double wall_clock_s() {
-    using namespace std::chrono;
-    return duration<double>(system_clock::now().time_since_epoch()).count();
-}
+double wall_clock_s() { return calendar::now_unix_seconds(); }
 
 double monotonic_s() {
     using namespace std::chrono;

@@ -183,6 +183,38 @@ HeadingObservation observe_course_over_ground(double cog_deg, double compass_hea
                                      sog, conditions.min_speed_kn),
                          {}, 0, "speed");
 
+    if (conditions.current) {
+        // docs/gnss-swing.md §12: the ground velocity less the known current is the velocity through the
+        // water, along the heading but for the leeway.
+        const KnownCurrent& c = *conditions.current;
+        detail::check_sigma(conditions.leeway_deg, "the leeway", "leeway");
+        const double ge = sog * std::sin(deg_to_rad(cog)), gn = sog * std::cos(deg_to_rad(cog));
+        const double we = ge - c.east_kn, wn = gn - c.north_kn;
+        const double speed = std::hypot(we, wn);
+        if (!(speed >= conditions.min_speed_kn) || !(speed > 0.0))
+            throw InputError(fmt::format("the speed through the water, {:.1f} kn once the current is taken out, is below "
+                                         "{:.1f} kn: the heading cannot be told from so slow a motion",
+                                         speed, conditions.min_speed_kn),
+                             {}, 0, "speed");
+        const double heading = wrap_360(rad_to_deg(std::atan2(we, wn)));
+        // The current's error across the heading (starboard unit (cos ψ, −sin ψ)), east and north independent.
+        const double h = deg_to_rad(heading);
+        const double across_c = std::hypot(c.east_sd_kn * std::cos(h), c.north_sd_kn * std::sin(h));
+        const double m_velocity = rad_to_deg(std::sqrt(conditions.sog_noise_kn * conditions.sog_noise_kn +
+                                                       across_c * across_c) / speed);
+        const double m_reference = std::hypot(conditions.leeway_deg, m_velocity);
+        HeadingObservation ob = compare(heading, compass, variation_deg, m_reference, errors);
+        const double drift = std::hypot(c.east_kn, c.north_kn);
+        ob.warnings.push_back(fmt::format(
+            "the current ({:.2f} kn setting {}, {}) is taken out of the course over ground: the heading is {} "
+            "where COG alone says {}; the leeway is not known and goes into the deviation (allowed for as ±{:.1f}°), "
+            "with ±{:.2f}° from the GNSS noise and the current's error",
+            drift, format_course(Course::from_degrees(wrap_360(rad_to_deg(std::atan2(c.east_kn, c.north_kn)))), 0),
+            c.source, format_course(Course::from_degrees(heading), 1), format_course(Course::from_degrees(cog), 1),
+            conditions.leeway_deg, m_velocity));
+        return ob;
+    }
+
     // The COG's own noise: a velocity error of σ_v knots across a speed of SOG knots turns the velocity
     // vector by atan(σ_v / SOG). The drift angle (current and leeway) is unknown: its allowance
     // conditions.drift_deg enters as another independent 1σ term. The reference_deg of HeadingErrors is
@@ -193,7 +225,8 @@ HeadingObservation observe_course_over_ground(double cog_deg, double compass_hea
     ob.warnings.push_back(fmt::format(
         "the course over ground is the heading only when there is no current and no leeway: any drift angle "
         "goes straight into this deviation (allowed for as ±{:.1f}°, and ±{:.1f}° of GNSS noise at {:.1f} kn); "
-        "prefer a gyro or GNSS heading, or take it in slack water with little wind",
+        "prefer a gyro or GNSS heading, take it in slack water with little wind, or take the current out with the "
+        "last velocity circle (binnacle swing gnss, then --current-from; docs/gnss-swing.md)",
         conditions.drift_deg, m_noise, sog));
     return ob;
 }

@@ -285,7 +285,16 @@ HeadingObservationResult observe_heading(const HeadingObservationRequest& q) {
         case HeadingReferenceKind::cog:
             method = "cog", source = "COG";
             e.reference_deg = 0;  // the COG's own terms are in CogConditions
-            out.heading = observe_course_over_ground(q.reference_deg, q.compass_heading_deg, q.variation.deg, q.cog, e);
+            {
+                // A fit's current is checked to be the present one before anything is computed from it.
+                const std::string recent = q.cog.current && q.current_is_fit
+                                               ? require_recent_current(*q.cog.current, q.at_unix_s, q.position,
+                                                                        q.current_limits)
+                                               : std::string();
+                out.heading =
+                    observe_course_over_ground(q.reference_deg, q.compass_heading_deg, q.variation.deg, q.cog, e);
+                if (!recent.empty()) out.heading.warnings.push_back("the current: " + recent);
+            }
             break;
     }
     const HeadingObservation& h = out.heading;

@@ -19,6 +19,7 @@
 #include <fmt/format.h>
 
 #include "binnacle/core/angle.hpp"
+#include "binnacle/core/calendar.hpp"
 #include "binnacle/core/error.hpp"
 
 namespace binnacle {
@@ -142,6 +143,10 @@ JulianUtc shifted(JulianUtc u, double seconds) {
 }
 
 }  // namespace
+
+double unix_seconds(const UtcTime& t) noexcept {
+    return calendar::unix_seconds(t.year, static_cast<unsigned>(t.month), t.day, t.hour, t.minute, t.second);
+}
 
 UtcTime parse_utc_time(const std::string& text) {
     std::string s = text;

@@ -8,7 +8,7 @@ set(sea_definitions
 binnacle_test_suite(binnacle_sea_tests LABELS unit sea TIMEOUT 120
   SOURCES test_wmm2025.cpp test_sun.cpp test_bearing.cpp test_heading_reference.cpp
           test_geodesic_published.cpp test_latitude.cpp test_latitude_montecarlo.cpp test_voyage.cpp
-          test_field_uncertainty.cpp test_latitude_study.cpp test_observation.cpp)
+          test_field_uncertainty.cpp test_latitude_study.cpp test_observation.cpp test_known_current.cpp)
 binnacle_test_suite(binnacle_sea_cli_tests LABELS cli sea TIMEOUT 120
   SOURCES test_converter.cpp test_cli_field.cpp test_cli_sun.cpp test_cli_observe.cpp test_cli_latitude.cpp)
 if(TARGET binnacle_sea_cli_tests)  # not in the asan preset (BINNACLE_CLI_TESTS=OFF)

@@ -130,4 +130,7 @@ std::optional<CivilDate> parse_iso_date(std::string_view text) noexcept;
 /// Today's date in UTC (the system clock), as a day since 1970-01-01.
 std::chrono::sys_days today_utc() noexcept;
 
+/// Now in UTC (the system clock), seconds since 1970-01-01T00:00:00Z.
+double now_unix_seconds() noexcept;
+
 }  // namespace binnacle::calendar

@@ -8,8 +8,11 @@
 //   deviation    = true heading − variation − compass heading      (wrapped to (−180, 180])
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "binnacle/sea/known_current.hpp"
 
 namespace binnacle {
 
@@ -50,13 +53,21 @@ struct CogConditions {
     double min_speed_kn = 4;           ///< below this the COG is refused
     double drift_deg = 1.0;            ///< 1σ allowance for the unknown drift angle (current and leeway)
     double sog_noise_kn = 0.1;         ///< 1σ GNSS velocity noise, knots: the COG noise is atan(noise/SOG)
+    /// A current known from elsewhere (the last velocity circle, a tidal atlas): taken out of the ground
+    /// velocity, so that the heading is the direction of (ground velocity − current) and only the leeway is
+    /// left unknown. min_speed_kn then applies to the speed through the water.
+    std::optional<KnownCurrent> current;
+    double leeway_deg = 0.5;           ///< 1σ allowance for the leeway, degrees (used with `current`)
 };
 
 /// The course over ground as a stand-in for the true heading: heading = COG only when there is no
 /// current and no leeway, so the stated uncertainty adds the drift allowance and the COG noise at this
 /// speed: m = √(m_compass² + drift² + atan(noise/SOG)² + m_variation²). Throws InputError (field
 /// "speed") when SOG < min_speed_kn, and for non-finite input. Always warns that current and leeway
-/// go straight into the deviation.
+/// go straight into the deviation. With conditions.current the current is taken out first:
+///   w = SOG·u(COG) − c,  heading = direction of w,
+///   m = √(m_compass² + leeway² + ((σ_v² + σ_c⊥²)/|w|²)[rad²] + m_variation²),
+/// σ_c⊥ the current's standard error across the heading; the warning then names the current and its source.
 HeadingObservation observe_course_over_ground(double cog_deg, double compass_heading_deg, double variation_deg,
                                               const CogConditions& conditions, const HeadingErrors& errors = {});
 

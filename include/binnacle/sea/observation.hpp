@@ -178,7 +178,13 @@ struct HeadingObservationRequest {
     ObservationVariation variation;
     double m_compass_deg = 0.5;          ///< reading the compass
     std::optional<double> m_reference_deg;  ///< default 0.3° for a gyro (after its error), 0.2° for GNSS; none for COG
-    CogConditions cog;                   ///< cog: speed, drift allowance, velocity noise
+    CogConditions cog;                   ///< cog: speed, drift allowance, velocity noise, a known current
+    /// cog with cog.current from a velocity-circle fit: checked to be recent (require_recent_current) at
+    /// `at_unix_s` and `position` before it is used; the check's note goes into the warnings.
+    bool current_is_fit = false;
+    double at_unix_s = 0;                ///< when the COG was read (UTC, seconds since 1970)
+    std::optional<GeoPosition> position; ///< where, when known
+    CurrentLimits current_limits;
     std::string date;                    ///< YYYY-MM-DD for the default note, or empty
 };
 struct HeadingObservationResult {

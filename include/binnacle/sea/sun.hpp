@@ -16,6 +16,9 @@ struct UtcTime {
 /// Throws InputError naming the text and the reason.
 UtcTime parse_utc_time(const std::string& text);
 
+/// The instant as seconds since 1970-01-01T00:00:00Z (calendar::unix_seconds).
+double unix_seconds(const UtcTime& t) noexcept;
+
 /// The sun seen from a place on WGS84 at a UTC instant.
 struct SunPosition {
     double azimuth = 0;          ///< true azimuth of the centre, degrees clockwise from true north, [0, 360)
