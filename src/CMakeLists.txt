@@ -88,11 +88,12 @@ binnacle_subsystem(nmea_io
   DEPENDS core nmea
   LINK PRIVATE ZLIB::ZLIB Threads::Threads)
 
-# The deviation monitor on the NMEA feed: steady windows, the recursive estimate, alarms, the report.
+# The deviation monitor on the NMEA feed: steady windows, the recursive estimate, alarms, the report; the legs
+# of a GNSS swing found in a log (it reads the log through nmea_io).
 binnacle_subsystem(monitor
   SOURCES monitor.cpp pairing.cpp windows.cpp solver.cpp alarms.cpp report.cpp report_format.cpp actualization.cpp
-          variation.cpp
-  DEPENDS core single_course sea nmea record
+          variation.cpp gnss_log.cpp
+  DEPENDS core single_course sea nmea nmea_io record
   LINK PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen)
 
 # Simulations for teaching and verification: the simulated adjuster, the verification study, the voyage and

@@ -74,6 +74,22 @@ Coverage coverage_of(const Bins& bins, double width) {
     return c;
 }
 
+/// A GNSS (RMC, VTG) or THS mode whose value may be used: absent (before NMEA 2.3), autonomous,
+/// differential, precise, RTK or float RTK; not estimated (dead reckoning), manual, simulator or not valid.
+inline bool usable_mode(const std::optional<nmea::Mode>& m) {
+    if (!m) return true;
+    switch (*m) {
+        case nmea::Mode::autonomous:
+        case nmea::Mode::differential:
+        case nmea::Mode::precise:
+        case nmea::Mode::rtk:
+        case nmea::Mode::float_rtk:
+            return true;
+        default:
+            return false;
+    }
+}
+
 inline calendar::CivilDate civil(const nmea::Date& d) { return {d.year, d.month, d.day}; }
 
 inline double decimal_year(const nmea::Date& d) { return calendar::decimal_year(civil(d)); }

@@ -19,20 +19,6 @@ using namespace monitor_detail;
 
 namespace {
 
-bool usable_mode(const std::optional<nmea::Mode>& m) {
-    if (!m) return true;
-    switch (*m) {
-        case nmea::Mode::autonomous:
-        case nmea::Mode::differential:
-        case nmea::Mode::precise:
-        case nmea::Mode::rtk:
-        case nmea::Mode::float_rtk:
-            return true;
-        default:
-            return false;
-    }
-}
-
 bool talker_ok(const std::string& wanted, const nmea::Talker& t) { return wanted.empty() || t.view() == wanted; }
 
 }  // namespace

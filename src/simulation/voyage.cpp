@@ -261,6 +261,10 @@ void Voyage::Impl::validate() {
         mag_period = period_ms(s.magnetometer.rate_hz, "sensors.magnetometer.rate_hz");
         check_range(s.magnetometer.noise_sd_nT, 0.0, 5000.0, "sensors.magnetometer.noise_sd_nT", "nT");
     }
+    check_range(spec.current.set_deg, 0.0, 360.0, "current.set_deg", "degrees true, where the current flows to");
+    check_range(spec.current.drift_kn, 0.0, 10.0, "current.drift_kn", "knots");
+    if (spec.current.drift_kn > 0 && !r.waypoints.empty())
+        bad("current", "a current needs course legs (sailed through the water), not waypoints");
     for (std::size_t i = 0; i < spec.drifts.size(); ++i) {
         const Drift& d = spec.drifts[i];
         const std::string f = fmt::format("drift[{}]", i);
@@ -509,6 +513,21 @@ Kinematics Voyage::Impl::kinematics(double t, bool with_position) const {
     k.course_over_ground_deg = wrap_360(chi);
     const auto [yaw_deg, yaw_rate] = waves(yaw, t);
     k.true_heading_deg = wrap_360(chi + yaw_deg);
+    if (spec.current.drift_kn > 0) {
+        // Through the water along χ; the current added over the ground (its drift since the start moves the
+        // ship along its set on the rhumb line from where the water track alone would have her).
+        const double set = deg_to_rad(spec.current.set_deg), x = deg_to_rad(chi);
+        const double ve = k.speed_kn * std::sin(x) + spec.current.drift_kn * std::sin(set);
+        const double vn = k.speed_kn * std::cos(x) + spec.current.drift_kn * std::cos(set);
+        k.speed_kn = std::hypot(ve, vn);
+        k.course_over_ground_deg = wrap_360(rad_to_deg(std::atan2(ve, vn)));
+        if (with_position) {
+            double lat = 0, lon = 0;
+            GeographicLib::Rhumb::WGS84().Direct(k.position.lat_deg, k.position.lon_deg, spec.current.set_deg,
+                                                 spec.current.drift_kn * knot_mps * t, lat, lon);
+            k.position = {lat, wrap_lon(lon)};
+        }
+    }
     k.rate_of_turn_deg_per_min = 60.0 * (chi_rate + yaw_rate);
     k.heel_deg = waves(roll, t).first;
     k.trim_deg = spec.motion.trim_deg;

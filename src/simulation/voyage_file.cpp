@@ -32,8 +32,8 @@ public:
 
     Spec read(const Json& j, bool& seed_in_file, bool& timestamps_in_file) const {
         if (!j.is_object()) throw InputError("expected a JSON object describing the voyage", src_);
-        only(j, "", {"name", "note", "ship", "start", "legs", "waypoints", "track", "motion", "sensors", "drift", "seed",
-                     "timestamps", "allow_outside_model"});
+        only(j, "", {"name", "note", "ship", "start", "legs", "waypoints", "track", "motion", "sensors", "drift", "current",
+                     "seed", "timestamps", "allow_outside_model"});
         Spec spec;
         if (!j.contains("ship")) fail("ship", "missing: the ship's Poisson parameters (an object) or the path of a ship file");
         spec.ship = ship(j["ship"]);
@@ -53,6 +53,14 @@ public:
         if (j.contains("motion")) motion(object(j, "motion", "motion"), spec.motion);
         if (j.contains("sensors")) sensors(object(j, "sensors", "sensors"), spec.sensors);
         if (j.contains("drift")) drifts(j["drift"], spec.drifts);
+        if (j.contains("current")) {
+            const Json& c = object(j, "current", "current");
+            only(c, "current", {"set_deg", "drift_kn", "note"});
+            if (!c.contains("set_deg") || !c.contains("drift_kn"))
+                fail("current", "give set_deg (where the current flows to, degrees true) and drift_kn (knots)");
+            spec.current.set_deg = number(c, "set_deg", "current", 0);
+            spec.current.drift_kn = number(c, "drift_kn", "current", 0);
+        }
         seed_in_file = j.contains("seed");
         if (seed_in_file) {
             if (!j["seed"].is_number_unsigned()) fail("seed", "must be a whole number ≥ 0");

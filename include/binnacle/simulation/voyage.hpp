@@ -7,7 +7,9 @@
 // instant the compass reading is the simulator's exact forward physics (heel.hpp `on_magnetic_course`,
 // Poisson's three equations with the roll as heel), never the coefficient model:
 //
-//     true heading ψ = course over ground χ + yaw          (the bow yaws; the track does not)
+//     true heading ψ = course over ground χ + yaw          (the bow yaws; the track does not;
+//                                                          with a Current, χ is the course through the
+//                                                          water and the current is added over the ground)
 //     magnetic heading θ = ψ − variation                    (variation = WMM declination, east positive)
 //     deviation δ = θ − KK(θ, field, heel)                  (east positive)
 //     compass heading KK = θ − δ,  so  KK + δ + variation = ψ.
@@ -168,6 +170,18 @@ struct Drift {
     double dP_nT = 0, dQ_nT = 0, dR_nT = 0;  ///< each |…| ≤ 50000
 };
 
+/// A tidal or ocean current, constant over the voyage. With one (drift_kn > 0) the route's legs are sailed
+/// through the water: a leg's course_deg is the ship's course through the water (her true heading, about
+/// which she yaws) and its speed_kn her speed through the water, and the current is added over the
+/// ground: ground velocity = V·u(course) + c, u(x) = (sin x, cos x). So the GNSS's COG and SOG (and the
+/// truth's cog_deg, sog_kn) are over the ground and differ from the heading by the drift angle: the
+/// situation of a GNSS swing (docs/gnss-swing.md). A current needs course legs (waypoints would need the
+/// ship to crab onto her track): Voyage refuses it with waypoints.
+struct Current {
+    double set_deg = 0;   ///< the direction the current flows towards, degrees true, [0, 360]
+    double drift_kn = 0;  ///< its speed, knots, [0, 10]; 0: no current (the route is over the ground)
+};
+
 /// The prefix of each line: none, ISO 8601 UTC with milliseconds ("2026-06-01T12:00:00.100Z "), or Unix
 /// seconds with milliseconds ("1780315200.100 ").
 enum class Timestamps { none, iso, unix_seconds };
@@ -181,6 +195,7 @@ struct Spec {
     Motion motion;
     Sensors sensors;
     std::vector<Drift> drifts;
+    Current current;                 ///< none by default
     std::uint64_t seed = 1;
     Timestamps timestamps = Timestamps::iso;
     bool allow_outside_model = false;  ///< evaluate WMM2025 outside 2025.0–2030.0 (extrapolated)
@@ -193,8 +208,8 @@ struct Spec {
 struct Kinematics {
     double t_s = 0;                       ///< seconds from the start
     GeoPosition position;                 ///< degrees
-    double course_over_ground_deg = 0;    ///< χ, the track's direction, [0, 360)
-    double speed_kn = 0;                  ///< over the ground
+    double course_over_ground_deg = 0;    ///< χ, the track's direction, [0, 360) (with a Current: over the ground)
+    double speed_kn = 0;                  ///< over the ground (with a Current: of the ground velocity)
     double true_heading_deg = 0;          ///< ψ = χ + yaw, [0, 360)
     double rate_of_turn_deg_per_min = 0;  ///< dψ/dt, negative to port
     double heel_deg = 0;                  ///< the roll, starboard down positive

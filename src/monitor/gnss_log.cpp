@@ -1,0 +1,366 @@
+// The legs of a GNSS swing found in an NMEA log (gnss_log.hpp, docs/gnss-swing-log.md).
+#include "binnacle/monitor/gnss_log.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "binnacle/core/angle.hpp"
+#include "binnacle/core/error.hpp"
+#include "binnacle/nmea_io/nmea_source.hpp"
+#include "monitor_detail.hpp"
+
+namespace binnacle {
+
+using monitor_detail::usable_mode;
+
+std::string to_string(GnssLogRejection::Reason r) {
+    switch (r) {
+        case GnssLogRejection::Reason::too_short: return "too_short";
+        case GnssLogRejection::Reason::slow: return "slow";
+        case GnssLogRejection::Reason::no_gnss: return "no_gnss";
+    }
+    return "unknown";
+}
+
+int GnssLogSummary::rejected_count(GnssLogRejection::Reason r) const noexcept {
+    return static_cast<int>(std::count_if(rejected.begin(), rejected.end(), [r](const auto& x) { return x.reason == r; }));
+}
+
+namespace {
+
+std::uint16_t talker_code(const nmea::Talker& t) {
+    return static_cast<std::uint16_t>((static_cast<unsigned char>(t.id[0]) << 8) | static_cast<unsigned char>(t.id[1]));
+}
+
+std::string talker_text(std::uint16_t code) {
+    return {static_cast<char>(code >> 8), static_cast<char>(code & 0xFF)};
+}
+
+/// Sample standard deviation (n − 1); 0 for fewer than 2 values.
+double sample_sd(const std::vector<double>& v, double mean) {
+    if (v.size() < 2) return 0;
+    double s = 0;
+    for (const double x : v) s += (x - mean) * (x - mean);
+    return std::sqrt(s / static_cast<double>(v.size() - 1));
+}
+
+}  // namespace
+
+GnssLegFinder::GnssLegFinder(GnssLogOptions options) : options_(std::move(options)) {
+    const GnssLogOptions& o = options_;
+    auto need = [](bool ok, const char* field, const char* what) {
+        if (!ok) throw InputError(what, "GNSS log options", 0, field);
+    };
+    need(std::isfinite(o.heading_tolerance_deg) && o.heading_tolerance_deg > 0 && o.heading_tolerance_deg <= 45,
+         "heading_tolerance_deg", "must be in (0, 45] degrees");
+    need(std::isfinite(o.min_duration_s) && o.min_duration_s > 0, "min_duration_s", "must be positive (seconds)");
+    need(std::isfinite(o.settle_s) && o.settle_s >= 0, "settle_s", "must be 0 or more (seconds)");
+    need(std::isfinite(o.min_sog_kn) && o.min_sog_kn >= 0, "min_sog_kn", "must be 0 or more (knots)");
+    need(std::isfinite(o.max_gap_s) && o.max_gap_s > 0, "max_gap_s", "must be positive (seconds)");
+    need(o.min_samples >= 2, "min_samples", "must be at least 2");
+    need(o.compass_talker.empty() || o.compass_talker.size() == 2, "compass_talker", "a talker is two characters");
+}
+
+void GnssLegFinder::feed(double t, const nmea::Sentence& sentence, long line) {
+    ++summary_.sentences;
+    if (!std::isfinite(t)) {
+        ++summary_.untimed;
+        return;
+    }
+    if (have_t_ && t < last_t_) {
+        ++summary_.out_of_order;
+        return;
+    }
+    last_t_ = t;
+    have_t_ = true;
+    if (const auto* hdg = std::get_if<nmea::Hdg>(&sentence)) {
+        if (!hdg->heading_deg) return void(++summary_.invalid);
+        compass_.push_back({t, wrap_360(*hdg->heading_deg), line, hdg->variation_deg, talker_code(hdg->talker), false});
+    } else if (const auto* hdm = std::get_if<nmea::Hdm>(&sentence)) {
+        if (!hdm->heading_deg) return void(++summary_.invalid);
+        compass_.push_back({t, wrap_360(*hdm->heading_deg), line, std::nullopt, talker_code(hdm->talker), true});
+    } else if (const auto* hdt = std::get_if<nmea::Hdt>(&sentence)) {
+        if (!summary_.gyro_present) summary_.gyro_source = fmt::format("{}HDT", hdt->talker.view());
+        summary_.gyro_present = true;
+    } else if (const auto* ths = std::get_if<nmea::Ths>(&sentence)) {
+        if (!summary_.gyro_present) summary_.gyro_source = fmt::format("{}THS", ths->talker.view());
+        summary_.gyro_present = true;
+    } else if (const auto* rmc = std::get_if<nmea::Rmc>(&sentence)) {
+        if ((rmc->status && *rmc->status == nmea::Status::invalid) || !usable_mode(rmc->mode))
+            return void(++summary_.invalid);
+        if (rmc->latitude_deg && rmc->longitude_deg) fixes_.push_back({t, *rmc->latitude_deg, *rmc->longitude_deg});
+        if (rmc->speed_knots && rmc->course_true_deg) {
+            rmc_.push_back({t, *rmc->course_true_deg, *rmc->speed_knots, line, rmc->variation_deg});
+            if (rmc_label_.empty()) rmc_label_ = fmt::format("{}RMC", rmc->talker.view());
+        } else if (rmc->speed_knots) {
+            ++summary_.invalid;  // a speed without a course: no velocity
+        }
+    } else if (const auto* vtg = std::get_if<nmea::Vtg>(&sentence)) {
+        if (!usable_mode(vtg->mode) || !vtg->speed_knots || !vtg->course_true_deg) return void(++summary_.invalid);
+        vtg_.push_back({t, *vtg->course_true_deg, *vtg->speed_knots, line, std::nullopt});
+        if (vtg_label_.empty()) vtg_label_ = fmt::format("{}VTG", vtg->talker.view());
+    } else if (const auto* gga = std::get_if<nmea::Gga>(&sentence)) {
+        if (!gga->fix_quality || *gga->fix_quality == 0) return void(++summary_.invalid);
+        if (gga->latitude_deg && gga->longitude_deg) fixes_.push_back({t, *gga->latitude_deg, *gga->longitude_deg});
+    }
+}
+
+GnssLogLegs GnssLegFinder::finish(const std::string& source) const {
+    const GnssLogOptions& o = options_;
+    GnssLogLegs out;
+    GnssLogSummary& sum = out.summary;
+    sum = summary_;
+
+    // The compass: HDG (HDM only when declared uncorrected and there is no HDG), one talker.
+    const bool any_hdg = std::any_of(compass_.begin(), compass_.end(), [](const Compass& c) { return !c.hdm; });
+    const bool any_hdm = std::any_of(compass_.begin(), compass_.end(), [](const Compass& c) { return c.hdm; });
+    const bool use_hdm = !any_hdg && any_hdm && o.hdm_is_uncorrected;
+    std::map<std::uint16_t, std::size_t> by_talker;
+    for (const Compass& c : compass_)
+        if (c.hdm == use_hdm && (o.compass_talker.empty() || talker_text(c.talker) == o.compass_talker)) ++by_talker[c.talker];
+    if (by_talker.empty()) {
+        if (!any_hdg && any_hdm && !o.hdm_is_uncorrected)
+            throw InputError("the log's only compass heading is HDM, which senders correct for deviation: if it is "
+                             "the compass's uncorrected heading, say so (hdm_is_uncorrected)",
+                             source);
+        if (!o.compass_talker.empty() && !compass_.empty())
+            throw InputError(fmt::format("no compass heading from talker {} in the log", o.compass_talker), source);
+        throw InputError("no compass heading in the log: a GNSS swing needs the magnetic compass's heading (HDG, or HDM "
+                         "declared uncorrected)",
+                         source);
+    }
+    const std::uint16_t talker =
+        std::max_element(by_talker.begin(), by_talker.end(), [](const auto& a, const auto& b) { return a.second < b.second; })
+            ->first;
+    std::vector<Compass> compass;
+    for (const Compass& c : compass_)
+        if (c.talker == talker && c.hdm == use_hdm) compass.push_back(c);
+    sum.compass_headings = compass.size();
+    sum.compass_source = talker_text(talker) + (use_hdm ? "HDM" : "HDG");
+
+    // The ground velocity: RMC, else VTG.
+    const std::vector<Velocity>& gnss = rmc_.empty() ? vtg_ : rmc_;
+    if (gnss.empty())
+        throw InputError("no GNSS course and speed over the ground in the log (RMC or VTG with a valid COG and SOG): "
+                         "a GNSS swing needs them",
+                         source);
+    sum.gnss_samples = gnss.size();
+    sum.gnss_source = rmc_.empty() ? vtg_label_ : rmc_label_;
+    sum.positions = fixes_.size();
+
+    // The steady stretches of the compass: each heading within the tolerance of the stretch's mean, no gap.
+    struct Stretch {
+        std::size_t first = 0, last = 0;  // compass indices, inclusive
+    };
+    std::vector<Stretch> stretches;
+    {
+        const double tol = o.heading_tolerance_deg;
+        std::size_t first = 0;
+        double ref = 0, su = 0, lo = 0, hi = 0;
+        auto start = [&](std::size_t i) {
+            first = i;
+            ref = compass[i].deg;
+            su = lo = hi = ref;
+        };
+        start(0);
+        for (std::size_t i = 1; i <= compass.size(); ++i) {
+            bool end = i == compass.size();
+            if (!end) {
+                const double u = ref + wrap_180(compass[i].deg - ref);
+                const double n = static_cast<double>(i - first + 1);
+                const double mean = (su + u) / n;
+                const double nlo = std::min(lo, u), nhi = std::max(hi, u);
+                if (compass[i].t - compass[i - 1].t > o.max_gap_s || nhi - mean > tol || mean - nlo > tol) {
+                    end = true;
+                } else {
+                    su += u;
+                    lo = nlo;
+                    hi = nhi;
+                }
+            }
+            if (end) {
+                stretches.push_back({first, i - 1});
+                if (i < compass.size()) start(i);
+            }
+        }
+    }
+
+    auto lower = [](const auto& v, double t) {
+        return std::lower_bound(v.begin(), v.end(), t, [](const auto& x, double tt) { return x.t < tt; });
+    };
+    auto upper = [](const auto& v, double t) {
+        return std::upper_bound(v.begin(), v.end(), t, [](double tt, const auto& x) { return tt < x.t; });
+    };
+
+    for (const Stretch& st : stretches) {
+        const double t0 = compass[st.first].t + o.settle_s, t1 = compass[st.last].t;
+        if (!(t1 > t0)) {
+            ++sum.turn_fragments;
+            continue;
+        }
+        ++sum.stretches;
+        auto mean_course = [&](double a, double b) {
+            double s = 0, c = 0;
+            for (auto it = lower(compass, a); it != compass.end() && it->t <= b; ++it) {
+                s += std::sin(deg_to_rad(it->deg));
+                c += std::cos(deg_to_rad(it->deg));
+            }
+            return wrap_360(rad_to_deg(std::atan2(s, c)));
+        };
+        auto reject = [&](GnssLogRejection::Reason r, double a, double b, long la, long lb, std::optional<double> sog) {
+            GnssLogRejection x;
+            x.reason = r;
+            x.start_s = a;
+            x.end_s = b;
+            x.first_line = la;
+            x.last_line = lb;
+            x.compass_course_deg = mean_course(a, b);
+            x.sog_kn = sog;
+            sum.rejected.push_back(x);
+        };
+        // The GNSS samples inside, in runs without a gap.
+        auto g = lower(gnss, t0);
+        const auto gend = upper(gnss, t1);
+        if (g == gend) {
+            reject(GnssLogRejection::Reason::no_gnss, t0, t1, compass[st.first].line, compass[st.last].line, std::nullopt);
+            continue;
+        }
+        bool first_run = true;
+        while (g != gend) {
+            auto run_end = g + 1;
+            while (run_end != gend && run_end->t - (run_end - 1)->t <= o.max_gap_s) ++run_end;
+            if (!first_run) ++sum.gnss_splits;
+            first_run = false;
+            const double a = g->t, b = (run_end - 1)->t;
+            const long la = g->line, lb = (run_end - 1)->line;
+            const auto count = static_cast<int>(run_end - g);
+            double ve = 0, vn = 0;
+            for (auto it = g; it != run_end; ++it) {
+                ve += it->sog_kn * std::sin(deg_to_rad(it->cog_deg));
+                vn += it->sog_kn * std::cos(deg_to_rad(it->cog_deg));
+            }
+            ve /= count;
+            vn /= count;
+            const double sog = std::hypot(ve, vn);
+            if (b - a < o.min_duration_s || count < o.min_samples) {
+                reject(GnssLogRejection::Reason::too_short, a, b, la, lb, sog);
+            } else if (sog < o.min_sog_kn || sog <= 0) {
+                reject(GnssLogRejection::Reason::slow, a, b, la, lb, sog);
+            } else {
+                const double cog = wrap_360(rad_to_deg(std::atan2(ve, vn)));
+                std::vector<double> dc, sp;
+                std::vector<double> hdg_var, rmc_var;
+                for (auto it = g; it != run_end; ++it) {
+                    dc.push_back(wrap_180(it->cog_deg - cog));
+                    sp.push_back(it->sog_kn);
+                    if (it->variation_deg) rmc_var.push_back(*it->variation_deg);
+                }
+                double mdc = 0, msp = 0;
+                for (const double x : dc) mdc += x;
+                for (const double x : sp) msp += x;
+                mdc /= count;
+                msp /= count;
+
+                GnssLogLegSpan span;
+                span.start_s = a;
+                span.end_s = b;
+                // The compass over the same time: circular mean, the spread about it.
+                std::vector<double> dk;
+                const double kk = mean_course(a, b);
+                long lfirst = la, llast = lb;
+                for (auto it = lower(compass, a); it != compass.end() && it->t <= b; ++it) {
+                    dk.push_back(wrap_180(it->deg - kk));
+                    if (it->variation_deg) hdg_var.push_back(*it->variation_deg);
+                    lfirst = std::min(lfirst, it->line);
+                    llast = std::max(llast, it->line);
+                }
+                double mdk = 0;
+                for (const double x : dk) mdk += x;
+                if (!dk.empty()) mdk /= static_cast<double>(dk.size());
+                span.first_line = lfirst;
+                span.last_line = llast;
+                span.compass_samples = static_cast<int>(dk.size());
+                span.heading_sd_deg = sample_sd(dk, mdk);
+                double lat = 0, lon_s = 0, lon_c = 0;
+                int nf = 0;
+                for (auto it = lower(fixes_, a); it != fixes_.end() && it->t <= b; ++it) {
+                    lat += it->lat;
+                    lon_s += std::sin(deg_to_rad(it->lon));
+                    lon_c += std::cos(deg_to_rad(it->lon));
+                    ++nf;
+                }
+                if (nf > 0) {
+                    span.latitude_deg = lat / nf;
+                    span.longitude_deg = rad_to_deg(std::atan2(lon_s, lon_c));
+                }
+                const std::vector<double>& var = hdg_var.empty() ? rmc_var : hdg_var;
+                if (!var.empty()) {
+                    double s = 0;
+                    for (const double x : var) s += x;
+                    span.sender_variation_deg = s / static_cast<double>(var.size());
+                }
+
+                GnssLeg leg;
+                leg.compass_course_deg = kk;
+                leg.cog_deg = cog;
+                leg.sog_kn = sog;
+                leg.n = count;
+                leg.cog_sd_deg = sample_sd(dc, mdc);
+                leg.sog_sd_kn = sample_sd(sp, msp);
+                if (o.sender_variation) leg.variation_deg = span.sender_variation_deg;
+                leg.note = fmt::format("log lines {}\u2013{}", span.first_line, span.last_line);
+                leg.line = span.first_line;
+                out.legs.push_back(std::move(leg));
+                out.spans.push_back(span);
+            }
+            g = run_end;
+        }
+    }
+
+    if (out.legs.empty()) {
+        using R = GnssLogRejection::Reason;
+        throw InputError(
+            fmt::format("no steady leg in the log: {} steady stretches of the compass ({} headings within {:g}° of "
+                        "their mean, the first {:g} s dropped), {} too short (under {:g} s or {} GNSS samples), {} "
+                        "too slow (mean SOG under {:g} kn), {} without GNSS ({})",
+                        sum.stretches, sum.compass_source, o.heading_tolerance_deg, o.settle_s,
+                        sum.rejected_count(R::too_short), o.min_duration_s, o.min_samples, sum.rejected_count(R::slow),
+                        o.min_sog_kn, sum.rejected_count(R::no_gnss), sum.gnss_source),
+            source);
+    }
+    return out;
+}
+
+GnssLogLegs find_gnss_legs(const std::string& path, const GnssLogOptions& options) {
+    GnssLegFinder finder(options);
+    const nmea::SourceSpec spec = path == "-" ? nmea::SourceSpec{nmea::SourceSpec::Kind::standard_input, {}, {}, 0}
+                                              : nmea::SourceSpec{nmea::SourceSpec::Kind::file, path, {}, 0};
+    nmea::SourceStats stats;
+    nmea::LogClock clock;
+    long line = 0;
+    nmea::read_source(spec, {}, stats, [&](const nmea::RawLine& raw) {
+        ++line;
+        finder.count_line();
+        const nmea::TimestampedLine tl = nmea::split_timestamp(raw.text);
+        if (tl.header) return true;
+        const nmea::ParseResult r = nmea::parse_sentence(tl.sentence);
+        if (!r.ok()) return true;
+        const nmea::Sentence& s = r.sentence();
+        if (const auto* rmc = std::get_if<nmea::Rmc>(&s)) clock.observe(*rmc);
+        else if (const auto* zda = std::get_if<nmea::Zda>(&s)) clock.observe(*zda);
+        else if (const auto* gga = std::get_if<nmea::Gga>(&s)) clock.observe(*gga);
+        const std::optional<double> t = clock.time_of(tl, raw.received_s);
+        if (!t) {
+            finder.count_untimed();
+            return true;
+        }
+        finder.feed(*t, s, line);
+        return true;
+    });
+    return finder.finish(to_string(spec));
+}
+
+}  // namespace binnacle
