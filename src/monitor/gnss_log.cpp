@@ -58,6 +58,7 @@ GnssLegFinder::GnssLegFinder(GnssLogOptions options) : options_(std::move(option
          "heading_tolerance_deg", "must be in (0, 45] degrees");
     need(std::isfinite(o.min_duration_s) && o.min_duration_s > 0, "min_duration_s", "must be positive (seconds)");
     need(std::isfinite(o.settle_s) && o.settle_s >= 0, "settle_s", "must be 0 or more (seconds)");
+    need(std::isfinite(o.before_turn_s) && o.before_turn_s >= 0, "before_turn_s", "must be 0 or more (seconds)");
     need(std::isfinite(o.min_sog_kn) && o.min_sog_kn >= 0, "min_sog_kn", "must be 0 or more (knots)");
     need(std::isfinite(o.max_gap_s) && o.max_gap_s > 0, "max_gap_s", "must be positive (seconds)");
     need(o.min_samples >= 2, "min_samples", "must be at least 2");
@@ -154,6 +155,7 @@ GnssLogLegs GnssLegFinder::finish(const std::string& source) const {
     // The steady stretches of the compass: each heading within the tolerance of the stretch's mean, no gap.
     struct Stretch {
         std::size_t first = 0, last = 0;  // compass indices, inclusive
+        bool turned = false;              // ended by a heading out of the tolerance
     };
     std::vector<Stretch> stretches;
     {
@@ -167,14 +169,17 @@ GnssLogLegs GnssLegFinder::finish(const std::string& source) const {
         };
         start(0);
         for (std::size_t i = 1; i <= compass.size(); ++i) {
-            bool end = i == compass.size();
+            bool end = i == compass.size(), turned = false;
             if (!end) {
                 const double u = ref + wrap_180(compass[i].deg - ref);
                 const double n = static_cast<double>(i - first + 1);
                 const double mean = (su + u) / n;
                 const double nlo = std::min(lo, u), nhi = std::max(hi, u);
-                if (compass[i].t - compass[i - 1].t > o.max_gap_s || nhi - mean > tol || mean - nlo > tol) {
+                if (compass[i].t - compass[i - 1].t > o.max_gap_s) {
                     end = true;
+                } else if (nhi - mean > tol || mean - nlo > tol) {
+                    end = true;
+                    turned = true;
                 } else {
                     su += u;
                     lo = nlo;
@@ -182,7 +187,7 @@ GnssLogLegs GnssLegFinder::finish(const std::string& source) const {
                 }
             }
             if (end) {
-                stretches.push_back({first, i - 1});
+                stretches.push_back({first, i - 1, turned});
                 if (i < compass.size()) start(i);
             }
         }
@@ -196,7 +201,7 @@ GnssLogLegs GnssLegFinder::finish(const std::string& source) const {
     };
 
     for (const Stretch& st : stretches) {
-        const double t0 = compass[st.first].t + o.settle_s, t1 = compass[st.last].t;
+        const double t0 = compass[st.first].t + o.settle_s, t1 = compass[st.last].t - (st.turned ? o.before_turn_s : 0.0);
         if (!(t1 > t0)) {
             ++sum.turn_fragments;
             continue;

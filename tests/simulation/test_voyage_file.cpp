@@ -8,7 +8,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
+
+#include "binnacle/core/angle.hpp"
 #include "binnacle/core/error.hpp"
+#include "binnacle/sea/geomagnetism.hpp"
+#include "binnacle/simulation/voyage.hpp"
 #include "binnacle/simulation/voyage_file.hpp"
 #include "small_voyage.hpp"
 
@@ -243,6 +248,63 @@ TEST(VoyageFile, HostileFilesNameTheFileTheKeyAndTheReason) {
                   "v.json: not valid JSON (number overflow parsing '1e400')");
     }
     EXPECT_EQ(broken([](json& j) { j["colour"] = "red"; }).rfind("v.json: field 'colour': unknown key (known: name, ", 0), 0u);
+}
+
+
+// A current (issue 16, the GNSS swing): read from the file; with it the legs are sailed through the water
+// and the current is added over the ground. By hand for a leg on 000° at 6 kn in 0.8 kn setting 060°:
+// east 0.8 sin 60° = 0.692820, north 6 + 0.8 cos 60° = 6.4, so SOG = √(0.692820² + 6.4²) = 6.437390 kn and
+// COG = atan2(0.692820, 6.4) = 6.178391°; the heading stays 000° (no yaw); after 600 s the ship is
+// 0.8 kn × 600 s = 246.93 m further towards 060° than the water track alone: 123.47 m north, 213.85 m east.
+TEST(VoyageFile, ACurrentIsAddedOverTheGround) {
+    json j = small_voyage();
+    j["legs"] = json::parse(R"([{"course_deg": 0, "speed_kn": 6, "duration_s": 600}])");
+    j["current"] = json::parse(R"({"set_deg": 60, "drift_kn": 0.8, "note": "flood"})");
+    const VoyageFile f = parse(j.dump());
+    EXPECT_DOUBLE_EQ(f.spec.current.set_deg, 60);
+    EXPECT_DOUBLE_EQ(f.spec.current.drift_kn, 0.8);
+    const Voyage with(f.spec, GeomagneticModel("wmm2025", BINNACLE_WMM_DATA_DIR));
+    Spec still = f.spec;
+    still.current = {};
+    const Voyage without(still, GeomagneticModel("wmm2025", BINNACLE_WMM_DATA_DIR));
+    const Kinematics k = with.kinematics_at(300), k0 = without.kinematics_at(300);
+    EXPECT_NEAR(k.speed_kn, 6.437390, 1e-6);
+    EXPECT_NEAR(k.course_over_ground_deg, 6.178391, 1e-6);
+    EXPECT_NEAR(wrap_180(k.true_heading_deg), 0.0, 1e-9);
+    EXPECT_NEAR(k0.speed_kn, 6.0, 1e-12);
+    EXPECT_NEAR(k0.course_over_ground_deg, 0.0, 1e-12);
+    const Kinematics e = with.kinematics_at(600), e0 = without.kinematics_at(600);
+    const double north_m = (e.position.lat_deg - e0.position.lat_deg) * 111400.0;  // 1° of latitude at 54.5°N: 111.4 km
+    const double east_m = (e.position.lon_deg - e0.position.lon_deg) * 111400.0 * std::cos(deg_to_rad(e0.position.lat_deg));
+    EXPECT_NEAR(north_m, 123.47, 1.5);
+    EXPECT_NEAR(east_m, 213.85, 1.5);
+}
+
+TEST(VoyageFile, ACurrentIsRefusedWithWaypointsAndOutOfRange) {
+    json j = small_voyage();
+    j["current"] = json::parse(R"({"set_deg": 60})");
+    EXPECT_EQ(error_of(j.dump()),
+              "v.json: field 'current': give set_deg (where the current flows to, degrees true) and drift_kn (knots)");
+    j["current"] = json::parse(R"({"set_deg": 60, "drift_kn": 0.5, "speed": 1})");
+    EXPECT_EQ(error_of(j.dump()).rfind("v.json: field 'current.speed': unknown key", 0), 0u) << error_of(j.dump());
+    j["current"] = json::parse(R"({"set_deg": 60, "drift_kn": 12})");
+    const VoyageFile f = parse(j.dump());
+    try {
+        const Voyage v(f.spec, GeomagneticModel("wmm2025", BINNACLE_WMM_DATA_DIR));
+        ADD_FAILURE() << "no InputError";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.field(), "current.drift_kn");
+    }
+    Spec w = f.spec;
+    w.current.drift_kn = 0.5;
+    w.route.legs.clear();
+    w.route.waypoints = {{{54.6, 19.0}, 10}};
+    try {
+        const Voyage v(w, GeomagneticModel("wmm2025", BINNACLE_WMM_DATA_DIR));
+        ADD_FAILURE() << "no InputError";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.field(), "current");
+    }
 }
 
 }  // namespace

@@ -15,7 +15,8 @@
 //
 // A leg: a stretch of compass headings each within heading_tolerance_deg of the stretch's mean, with no
 // gap longer than max_gap_s between headings; its first settle_s dropped (the end of the turn, the ship
-// gathering her new track); then the GNSS velocity samples inside it, split where they have a gap longer
+// gathering her new track) and, when a heading out of the tolerance ended it, its last before_turn_s (the
+// start of the next turn); then the GNSS velocity samples inside it, split where they have a gap longer
 // than max_gap_s; each part lasting at least min_duration_s, with at least min_samples GNSS samples and a
 // mean speed over the ground of at least min_sog_kn, is a leg. Degrees, knots, seconds at this edge.
 #pragma once
@@ -34,6 +35,9 @@ struct GnssLogOptions {
     double heading_tolerance_deg = 3;  ///< every compass heading of a leg within this of the leg's mean, (0, 45]
     double min_duration_s = 60;        ///< a leg's least duration (first to last GNSS sample), > 0
     double settle_s = 20;              ///< dropped at the start of every steady stretch, ≥ 0
+    /// Dropped at the end of a stretch that a heading out of the tolerance ended (the next turn: a turn
+    /// builds up its rate, so its first degrees are still within the tolerance), ≥ 0.
+    double before_turn_s = 10;
     double min_sog_kn = 1.0;           ///< a leg's least mean speed over the ground, ≥ 0
     double max_gap_s = 10;             ///< a longer gap in the compass headings or the GNSS ends (splits) a leg, > 0
     int min_samples = 10;              ///< GNSS samples a leg needs, ≥ 2
