@@ -1,4 +1,4 @@
-// The legs of a GNSS swing found in an NMEA log (gnss_log.hpp, docs/gnss-swing-log.md).
+// The legs of a GNSS swing found in an NMEA log (gnss_log.hpp, docs/gnss-swing.md, "Legs from a log").
 #include "binnacle/monitor/gnss_log.hpp"
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 // binnacle/monitor/gnss_log.hpp -- the legs of a GNSS swing found in an NMEA 0183 log of a ship without a
-// gyro (docs/gnss-swing-log.md): the steady runs on one compass course, each reduced to the means
+// gyro (docs/gnss-swing.md, "Legs from a log"): the steady runs on one compass course, each reduced to the means
 // gnss_swing (core/gnss_swing.hpp) takes.
 //
 // What is taken from the log:
