@@ -57,14 +57,20 @@ std::string csv_field(const std::string& f) {
 
 }  // namespace binnacle::detail
 
+#include <optional>
+
 #include <fmt/format.h>
 
 namespace binnacle::detail {
 
-void read_csv_lines(std::istream& in, const std::string& source, std::size_t max_line, const char* what,
+bool read_csv_lines(std::istream& in, const std::string& source, const CsvLimits& limits,
+                    const std::function<void(long, std::vector<std::string>&)>& header,
                     const std::function<void(long, std::vector<std::string>&)>& row) {
+    const std::size_t max_line = limits.max_line;
     std::string buf(max_line + 2, '\0');
     long line_no = 0;
+    std::optional<std::size_t> columns;
+    std::size_t rows = 0;
     for (;;) {
         in.getline(buf.data(), static_cast<std::streamsize>(buf.size()));
         const auto got = static_cast<std::size_t>(in.gcount());
@@ -72,10 +78,12 @@ void read_csv_lines(std::istream& in, const std::string& source, std::size_t max
         if (got == 0 && in.eof()) break;
         ++line_no;
         if (in.fail() && !in.eof())
-            throw InputError(fmt::format("line longer than {} bytes: this is not {}", max_line, what), source, line_no);
+            throw InputError(fmt::format("line longer than {} bytes: this is not {}", max_line, limits.what), source,
+                             line_no);
         std::string_view line(buf.data(), got > 0 && !in.eof() ? got - 1 : got);  // without the '\n'
         if (line.size() > max_line)
-            throw InputError(fmt::format("line longer than {} bytes: this is not {}", max_line, what), source, line_no);
+            throw InputError(fmt::format("line longer than {} bytes: this is not {}", max_line, limits.what), source,
+                             line_no);
         if (line.find('\0') != std::string_view::npos)
             throw InputError("NUL byte in the line: this is not a text file", source, line_no);
         if (line_no == 1 && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);
@@ -89,10 +97,24 @@ void read_csv_lines(std::istream& in, const std::string& source, std::size_t max
             } catch (const InputError& e) {
                 throw e.with_context(source, line_no, "");
             }
-            row(line_no, fields);
+            if (!columns) {
+                header(line_no, fields);
+                columns = fields.size();
+            } else {
+                if (fields.size() != *columns)
+                    throw InputError(fmt::format("{} field{} where the header has {}", fields.size(),
+                                                 fields.size() == 1 ? "" : "s", *columns),
+                                     source, line_no);
+                if (rows >= limits.max_rows)
+                    throw InputError(fmt::format("more than {} {}: this is not a swing", limits.max_rows, limits.rows),
+                                     source, line_no);
+                ++rows;
+                row(line_no, fields);
+            }
         }
         if (last) break;
     }
+    return columns.has_value();
 }
 
 }  // namespace binnacle::detail

@@ -25,12 +25,21 @@ std::string csv_field(const std::string& f);
 
 namespace binnacle::detail {
 
-/// Reads a CSV text line by line, as every Binnacle CSV reader does: lines of at most `max_line` bytes
-/// ("line longer than … bytes: this is not `what`"), no NUL byte, a UTF-8 byte-order mark before the first
-/// line and a CR before each LF dropped, blank lines and lines whose first non-blank is '#' skipped. Calls
-/// `row(line_no, fields)` for every other line, split by csv_split (its InputError gets the line number).
-/// Errors name `source`.
-void read_csv_lines(std::istream& in, const std::string& source, std::size_t max_line, const char* what,
+/// Reads a CSV text line by line, as every Binnacle CSV reader does: lines of at most `limits.max_line`
+/// bytes ("line longer than … bytes: this is not `limits.what`"), no NUL byte, a UTF-8 byte-order mark
+/// before the first line and a CR before each LF dropped, blank lines and lines whose first non-blank is
+/// '#' skipped, every other line split by csv_split (its InputError gets the line number). The first such
+/// line is the header, given to `header`; every later one must have as many fields ("N fields where the
+/// header has M") and there may be at most `limits.max_rows` of them ("more than N `limits.rows`: this is
+/// not a swing"); each goes to `row`. Errors name `source`. Returns whether there was a header.
+struct CsvLimits {
+    std::size_t max_line = 4096;
+    std::size_t max_rows = 100000;
+    const char* what = "a CSV file";  ///< "a swing file"
+    const char* rows = "rows";        ///< "observations", "legs"
+};
+bool read_csv_lines(std::istream& in, const std::string& source, const CsvLimits& limits,
+                    const std::function<void(long, std::vector<std::string>&)>& header,
                     const std::function<void(long, std::vector<std::string>&)>& row);
 
 }  // namespace binnacle::detail

@@ -38,41 +38,30 @@ double leg_number(std::string_view f, const char* what) {
 std::vector<GnssLeg> read_gnss_legs_csv(std::istream& in, const std::string& source) {
     std::vector<GnssLeg> out;
     std::vector<LegColumn> columns;
-    bool header_seen = false;
-    detail::read_csv_lines(in, source, gnss_legs_csv_max_line, "a GNSS legs file",
-                           [&](long line_no, std::vector<std::string>& fields) {
-        if (!header_seen) {
-            header_seen = true;
-            for (const std::string& f : fields) {
-                std::string name = f;
-                std::transform(name.begin(), name.end(), name.begin(), [](unsigned char ch) { return std::tolower(ch); });
-                int k = 0;
-                while (k < leg_column_count && name != leg_column_names[k]) ++k;
-                if (k == leg_column_count)
-                    throw InputError(fmt::format("unknown column {} (known: compass_course, cog, sog, n, cog_sd, sog_sd, "
-                                                 "variation, note)",
-                                                 shown(f)),
-                                     source, line_no);
-                const auto col = static_cast<LegColumn>(k);
-                if (std::find(columns.begin(), columns.end(), col) != columns.end())
-                    throw InputError(fmt::format("column {} appears twice", shown(f)), source, line_no);
-                columns.push_back(col);
-            }
-            for (LegColumn needed : {LegColumn::compass_course, LegColumn::cog, LegColumn::sog})
-                if (std::find(columns.begin(), columns.end(), needed) == columns.end())
-                    throw InputError(fmt::format("the header must name the columns compass_course, cog and sog "
-                                                 "(missing: {})",
-                                                 leg_column_names[static_cast<int>(needed)]),
-                                     source, line_no);
-            return;
+    const detail::CsvLimits limits{gnss_legs_csv_max_line, gnss_legs_csv_max_rows, "a GNSS legs file", "legs"};
+    const bool header_seen = detail::read_csv_lines(in, source, limits, [&](long line_no, std::vector<std::string>& fields) {
+        for (const std::string& f : fields) {
+            std::string name = f;
+            std::transform(name.begin(), name.end(), name.begin(), [](unsigned char ch) { return std::tolower(ch); });
+            int k = 0;
+            while (k < leg_column_count && name != leg_column_names[k]) ++k;
+            if (k == leg_column_count)
+                throw InputError(fmt::format("unknown column {} (known: compass_course, cog, sog, n, cog_sd, sog_sd, "
+                                             "variation, note)",
+                                             shown(f)),
+                                 source, line_no);
+            const auto col = static_cast<LegColumn>(k);
+            if (std::find(columns.begin(), columns.end(), col) != columns.end())
+                throw InputError(fmt::format("column {} appears twice", shown(f)), source, line_no);
+            columns.push_back(col);
         }
-        if (fields.size() != columns.size())
-            throw InputError(fmt::format("{} field{} where the header has {}", fields.size(),
-                                         fields.size() == 1 ? "" : "s", columns.size()),
-                             source, line_no);
-        if (out.size() >= gnss_legs_csv_max_rows)
-            throw InputError(fmt::format("more than {} legs: this is not a swing", gnss_legs_csv_max_rows), source,
-                             line_no);
+        for (LegColumn needed : {LegColumn::compass_course, LegColumn::cog, LegColumn::sog})
+            if (std::find(columns.begin(), columns.end(), needed) == columns.end())
+                throw InputError(fmt::format("the header must name the columns compass_course, cog and sog "
+                                             "(missing: {})",
+                                             leg_column_names[static_cast<int>(needed)]),
+                                 source, line_no);
+    }, [&](long line_no, std::vector<std::string>& fields) {
         GnssLeg leg;
         leg.line = line_no;
         for (std::size_t i = 0; i < fields.size(); ++i) {

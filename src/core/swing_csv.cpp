@@ -60,47 +60,37 @@ constexpr const char* column_names[] = {"compass_course", "deviation", "hk_ratio
 std::vector<Observation> read_swing_csv(std::istream& in, const std::string& source) {
     std::vector<Observation> out;
     std::vector<Column> columns;
-    bool header_seen = false;
-    read_csv_lines(in, source, swing_csv_max_line, "a swing file", [&](long line_no, std::vector<std::string>& fields) {
-        if (!header_seen) {
-            header_seen = true;
-            bool has_kk = false, has_dev = false;
-            for (const auto& f : fields) {
-                std::string name = f;
-                std::transform(name.begin(), name.end(), name.begin(), [](unsigned char ch) { return std::tolower(ch); });
-                Column col;
-                if (name == "compass_course") col = Column::compass_course, has_kk = true;
-                else if (name == "deviation") col = Column::deviation, has_dev = true;
-                else if (name == "hk_ratio") col = Column::hk_ratio;
-                else if (name == "note") col = Column::note;
-                else if (name == "source") col = Column::source;
-                else if (name == "m_deviation") col = Column::m_deviation;
-                else if (!name.empty() && (std::isdigit(static_cast<unsigned char>(name[0])) || name[0] == '-'))
-                    throw InputError("the first line must be the header compass_course,deviation[,hk_ratio]; "
-                                     "it starts with a number",
-                                     source, line_no);
-                else
-                    throw InputError(fmt::format("unknown column {} (known: compass_course, deviation, hk_ratio, m_deviation, source, note)",
-                                                 shown(f)),
-                                     source, line_no);
-                if (std::find(columns.begin(), columns.end(), col) != columns.end())
-                    throw InputError(fmt::format("column {} appears twice", shown(f)), source, line_no);
-                columns.push_back(col);
-            }
-            if (!has_kk || !has_dev)
-                throw InputError(fmt::format("the header must name the columns compass_course and deviation "
-                                             "(missing: {})",
-                                             !has_kk ? "compass_course" : "deviation"),
+    const detail::CsvLimits limits{swing_csv_max_line, swing_csv_max_rows, "a swing file", "observations"};
+    const bool header_seen = read_csv_lines(in, source, limits, [&](long line_no, std::vector<std::string>& fields) {
+        bool has_kk = false, has_dev = false;
+        for (const auto& f : fields) {
+            std::string name = f;
+            std::transform(name.begin(), name.end(), name.begin(), [](unsigned char ch) { return std::tolower(ch); });
+            Column col;
+            if (name == "compass_course") col = Column::compass_course, has_kk = true;
+            else if (name == "deviation") col = Column::deviation, has_dev = true;
+            else if (name == "hk_ratio") col = Column::hk_ratio;
+            else if (name == "note") col = Column::note;
+            else if (name == "source") col = Column::source;
+            else if (name == "m_deviation") col = Column::m_deviation;
+            else if (!name.empty() && (std::isdigit(static_cast<unsigned char>(name[0])) || name[0] == '-'))
+                throw InputError("the first line must be the header compass_course,deviation[,hk_ratio]; "
+                                 "it starts with a number",
                                  source, line_no);
-            return;
+            else
+                throw InputError(fmt::format("unknown column {} (known: compass_course, deviation, hk_ratio, m_deviation, source, note)",
+                                             shown(f)),
+                                 source, line_no);
+            if (std::find(columns.begin(), columns.end(), col) != columns.end())
+                throw InputError(fmt::format("column {} appears twice", shown(f)), source, line_no);
+            columns.push_back(col);
         }
-        if (fields.size() != columns.size())
-            throw InputError(fmt::format("{} field{} where the header has {}", fields.size(),
-                                         fields.size() == 1 ? "" : "s", columns.size()),
+        if (!has_kk || !has_dev)
+            throw InputError(fmt::format("the header must name the columns compass_course and deviation "
+                                         "(missing: {})",
+                                         !has_kk ? "compass_course" : "deviation"),
                              source, line_no);
-        if (out.size() >= swing_csv_max_rows)
-            throw InputError(fmt::format("more than {} observations: this is not a swing", swing_csv_max_rows), source,
-                             line_no);
+    }, [&](long line_no, std::vector<std::string>& fields) {
         Observation o;
         o.line = line_no;
         for (std::size_t i = 0; i < fields.size(); ++i) {
