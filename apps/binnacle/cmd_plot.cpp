@@ -1,4 +1,4 @@
-// binnacle plot curve|napier|accuracy|history: the pictures adjusters use, as SVG (docs/pictures.md).
+// binnacle plot curve|napier|accuracy|history|gnss: the pictures adjusters use, as SVG (docs/pictures.md).
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -9,6 +9,7 @@
 
 #include "binnacle/core/analysis.hpp"
 #include "binnacle/core/angle.hpp"
+#include "binnacle/core/gnss_swing.hpp"
 #include "binnacle/render/pictures.hpp"
 #include "binnacle/record/record.hpp"
 #include "binnacle/core/swing_csv.hpp"
@@ -169,6 +170,38 @@ int run_accuracy(const PlotOptions& o) {
     });
 }
 
+struct GnssPlotOptions {
+    std::string legs, variation, reference, title, output;
+    std::optional<double> exaggeration;
+};
+
+/// `plot gnss`: the velocity-circle swing of the legs (core/gnss_swing.hpp), drawn.
+int run_gnss(const GnssPlotOptions& o) {
+    const std::string source = display_name(o.legs);
+    const std::string text = read_input(o.legs);
+    std::istringstream in(text);
+    const std::vector<GnssLeg> legs = read_gnss_legs_csv(in, source);
+    GnssSwingOptions so;
+    so.variation_deg = with_option("--variation", [&] { return Correction::parse(o.variation).degrees(); });
+    if (!o.reference.empty()) so.reference = parse_gnss_reference(o.reference, "--reference");
+    return blame(source, [&] {
+        const GnssSwing sw = gnss_swing(legs, so);
+        VelocityCirclePictureOptions p;
+        p.title = o.title.empty() ? (o.legs == "-" ? std::string("GNSS swing: the velocity circle")
+                                                   : "GNSS swing: the velocity circle of " + source)
+                                  : o.title;
+        p.note = fmt::format("variation {}{}", format_correction(Correction::from_degrees(so.variation_deg), 1),
+                             so.reference ? fmt::format(", reference {} on {}",
+                                                        format_correction(Correction::from_degrees(so.reference->deviation_deg), 1),
+                                                        format_course(Course::from_degrees(so.reference->compass_course_deg), 0))
+                                          : std::string());
+        p.swing_options = so;
+        p.residual_exaggeration = o.exaggeration;
+        write_output(o.output, velocity_circle_svg(sw, legs, p));
+        return exit_ok;
+    });
+}
+
 int run_history(const PlotOptions& o) {
     const Record r(record_path(o.db), Record::Mode::read_only);
     const Vessel v = r.find_vessel(o.vessel);
@@ -184,7 +217,7 @@ int run_history(const PlotOptions& o) {
 }  // namespace
 
 Runner add_plot(CLI::App& app) {
-    CLI::App* cmd = app.add_subcommand("plot", "the pictures adjusters use, as SVG: curve, napier, accuracy, history");
+    CLI::App* cmd = app.add_subcommand("plot", "the pictures adjusters use, as SVG: curve, napier, accuracy, history, gnss");
     cmd->require_subcommand(1);
     describe(*cmd,
              "  binnacle plot curve --swing examples/swing.csv -o curve.svg          # the fitted curve and its data\n"
@@ -192,6 +225,7 @@ Runner add_plot(CLI::App& app) {
              "  binnacle plot napier --coefficients 0.29,1.02,-1.13,1.28,0.35 -o napier.svg\n"
              "  binnacle plot accuracy --vessel 9074729 --course 045 -o accuracy.svg\n"
              "  binnacle plot history --vessel 9074729 -o history.svg\n"
+             "  binnacle plot gnss examples/gnss-legs.csv --variation 4.5E -o circle.svg\n"
              "  cat swing.csv | binnacle plot curve --swing -                        # the swing from standard input\n");
 
     auto oc = std::make_shared<PlotOptions>();
@@ -241,7 +275,33 @@ Runner add_plot(CLI::App& app) {
     describe(*history, "  binnacle plot history --vessel 9074729 -o history.svg\n"
                        "  binnacle plot history --vessel Example --compass steering --db ship.db\n");
 
+    auto og = std::make_shared<GnssPlotOptions>();
+    CLI::App* gnss = cmd->add_subcommand("gnss", "the velocity circle of a GNSS swing (no gyro): the legs' ground "
+                                                 "velocities, the current, the true headings, the residuals, and the "
+                                                 "legs' deviations with the fitted curve");
+    gnss->add_option("LEGS", og->legs, "the legs as `binnacle swing gnss` reads them: CSV with compass_course,cog,sog "
+                                       "(optional n, cog_sd, sog_sd, variation, note), - for stdin")
+        ->required()
+        ->check(names_file());
+    gnss->add_option("--variation", og->variation, "magnetic variation for legs without their own, e.g. 4.5E, 2W, -1.5")
+        ->required();
+    gnss->add_option("--reference", og->reference,
+                     "a deviation observed directly on one compass course: KK,DEV[,SD], e.g. 090,1.5E,0.3 (checked "
+                     "against the circle, then used in the fit)");
+    gnss->add_option("--exaggeration", og->exaggeration,
+                     "draw the residual arrows this many times longer (default: the largest about a tenth of the "
+                     "circle's radius)")
+        ->check(finite_range(0.001, 1000.0));
+    gnss->add_option("--title", og->title, "the picture's title (default: what it shows, and of which legs)");
+    gnss->add_option("-o,--output", og->output, "write the SVG to this file (atomically) instead of standard output")
+        ->check(names_file());
+    describe(*gnss,
+             "  binnacle plot gnss examples/gnss-legs.csv --variation 4.5E -o circle.svg\n"
+             "  binnacle plot gnss legs.csv --variation 3W --reference 090,1.5E,0.3 --exaggeration 20 -o circle.svg\n"
+             "  cat legs.csv | binnacle plot gnss - --variation -2.5 > circle.svg\n");
+
     return [=]() -> int {
+        if (gnss->parsed()) return run_gnss(*og);
         if (curve->parsed()) return run_curve(*oc, false);
         if (napier->parsed()) return run_curve(*on, true);
         if (accuracy->parsed()) return run_accuracy(*oa);

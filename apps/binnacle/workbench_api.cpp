@@ -83,6 +83,7 @@ ApiInvocation build_invocation(const ApiCommand& c, const json& options, const s
     }
     bool have_stdin = false;
     bool stdin_used = c.stdin_positional || c.reads_stdin;
+    bool stdin_option_given = false;  // a stdin option ("log": "-") reads "stdin" instead of the positional
     for (const auto& [raw_key, value] : options.items()) {
         std::string key = raw_key;
         std::replace(key.begin(), key.end(), '_', '-');
@@ -105,6 +106,7 @@ ApiInvocation build_invocation(const ApiCommand& c, const json& options, const s
                 throw ApiError{400, fmt::format("option '{}': over the API it reads the key \"stdin\": give \"-\"", key)};
             inv.args.push_back("--" + key + "=-");
             stdin_used = true;
+            stdin_option_given = true;
             continue;
         }
         if (!contains(c.options, key)) {
@@ -138,7 +140,7 @@ ApiInvocation build_invocation(const ApiCommand& c, const json& options, const s
         if (it == options.end()) throw ApiError{400, fmt::format("'{}' is required", c.positional)};
         inv.args.push_back("--");
         inv.args.push_back(scalar_value(*it, c.positional));
-    } else if (c.stdin_positional) {
+    } else if (c.stdin_positional && !stdin_option_given) {
         inv.args.push_back("-");
     }
     return inv;

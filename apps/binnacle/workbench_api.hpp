@@ -29,7 +29,7 @@ struct ApiCommand {
     bool read_only = false;              ///< GET allowed (it writes nothing to the record)
     bool record = false;                 ///< takes --db (the server's record)
     bool add_json = true;                ///< the server adds --json
-    bool stdin_positional = false;       ///< its INPUT positional is "-", fed from "stdin"
+    bool stdin_positional = false;       ///< its INPUT positional is "-", fed from "stdin" (unless a stdin_option is given)
     bool reads_stdin = false;            ///< reads standard input by default (adjust's readings)
     ApiOutput output = ApiOutput::json;
     /// The long options (without --) a request may set: every option of the command (option_table.hpp)

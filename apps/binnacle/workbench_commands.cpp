@@ -57,11 +57,32 @@ std::vector<ApiCommand> make_commands() {
         {"plot/napier", true, true, false, false, false, O::svg, words({"swing"}), {}},
         {"plot/accuracy", true, true, false, false, false, O::svg, {}, {}},
         {"plot/history", true, true, false, false, false, O::svg, {}, {}},
+        {"plot/gnss", true, false, false, true, false, O::svg, {}, {}},
         {"card", true, true, false, false, false, O::card, {}, {}},
     };
+    // Offered when the program has them (a build may come without): the GNSS swing, whose --log reads an
+    // NMEA log from "stdin" instead of the legs (kept only if the command has --log). The Swing page asks
+    // /api/info which of them there are.
+    const std::vector<ApiSpec> optional_specs = {
+        {"swing/gnss", true, false, true, true, false, O::json, words({"log"}), {}},
+    };
     const std::vector<CommandInfo> table = program_option_table();
+    std::vector<ApiSpec> present = specs;
+    for (const ApiSpec& s : optional_specs) {
+        std::string words_path = s.path;
+        std::replace(words_path.begin(), words_path.end(), '/', ' ');
+        const CommandInfo* info = find_command(table, words_path);
+        if (info == nullptr) continue;
+        ApiSpec kept = s;
+        std::erase_if(kept.stdin_options, [&](const std::string& name) {
+            return std::none_of(info->options.begin(), info->options.end(), [&](const OptionInfo& o) {
+                return !o.long_names.empty() && o.long_names.front() == name;
+            });
+        });
+        present.push_back(std::move(kept));
+    }
     std::vector<ApiCommand> c;
-    for (const ApiSpec& s : specs) {
+    for (const ApiSpec& s : present) {
         ApiCommand a;
         a.path = s.path;
         a.read_only = s.read_only, a.record = s.record, a.add_json = s.add_json;

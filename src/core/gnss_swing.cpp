@@ -49,14 +49,9 @@ Prepared prepare(const GnssLeg& l, const GnssSwingOptions& o) {
     p.variation = deg_to_rad(l.variation_deg.value_or(o.variation_deg));
     const double cog = deg_to_rad(l.cog_deg);
     p.g = l.sog_kn * unit(cog);
-    const double root_n = std::sqrt(static_cast<double>(std::max(l.n, 1)));
-    const double se_sog = l.sog_sd_kn.value_or(o.sog_sd_kn) / root_n;
-    const double se_cog = deg_to_rad(l.cog_sd_deg.value_or(o.cog_sd_deg)) / root_n;
-    // Across the track the COG's error times the SOG, but never less than the SOG's: a GNSS velocity's
-    // noise is about the same in every direction (Doppler), and a slow leg's COG is poorer than its sd says.
-    const double across = std::max(l.sog_kn * se_cog, se_sog);
+    const GnssLegVelocityError e = leg_velocity_error(l, o);
     const Vec2 a = unit(cog), x = starboard(cog);
-    p.gnss_cov = se_sog * se_sog * a * a.transpose() + across * across * x * x.transpose();
+    p.gnss_cov = e.along_kn * e.along_kn * a * a.transpose() + e.across_kn * e.across_kn * x * x.transpose();
     return p;
 }
 
@@ -217,6 +212,48 @@ Fit solve(const std::vector<Prepared>& legs, Theta t, const GnssSwingOptions& o)
 }
 
 }  // namespace
+
+GnssReference parse_gnss_reference(const std::string& text, const std::string& source) {
+    std::vector<std::string> parts;
+    std::size_t start = 0;
+    for (;;) {
+        const std::size_t comma = text.find(',', start);
+        parts.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+    }
+    if (parts.size() < 2 || parts.size() > 3)
+        throw InputError(fmt::format("expected KK,DEV[,SD] (e.g. 045,1.5E,0.3), got {} part{}", parts.size(),
+                                     parts.size() == 1 ? "" : "s"),
+                         source);
+    GnssReference r;
+    const auto part = [&](const char* what, auto&& f) {
+        try {
+            return f();
+        } catch (const InputError& e) {
+            throw InputError(fmt::format("{} of KK,DEV,SD: {}", what, e.reason()), source);
+        }
+    };
+    r.compass_course_deg = part("the compass course KK", [&] { return Course::parse(parts[0]).degrees(); });
+    r.deviation_deg = part("the deviation DEV", [&] { return Correction::parse(parts[1]).degrees(); });
+    if (std::fabs(r.deviation_deg) > 90.0)
+        throw InputError("the deviation DEV of KK,DEV,SD must be within ±90°", source);
+    if (parts.size() == 3) {
+        r.sd_deg = part("the standard error SD", [&] { return Correction::parse(parts[2]).degrees(); });
+        if (!(std::isfinite(r.sd_deg) && r.sd_deg > 0.0 && r.sd_deg <= 10.0))
+            throw InputError("the standard error SD of KK,DEV,SD must be more than 0° and at most 10°", source);
+    }
+    return r;
+}
+
+GnssLegVelocityError leg_velocity_error(const GnssLeg& l, const GnssSwingOptions& o) {
+    const double root_n = std::sqrt(static_cast<double>(std::max(l.n, 1)));
+    const double se_sog = l.sog_sd_kn.value_or(o.sog_sd_kn) / root_n;
+    const double se_cog = deg_to_rad(l.cog_sd_deg.value_or(o.cog_sd_deg)) / root_n;
+    // Across the track the COG's error times the SOG, but never less than the SOG's: a GNSS velocity's
+    // noise is about the same in every direction (Doppler), and a slow leg's COG is poorer than its sd says.
+    return {se_sog, std::max(l.sog_kn * se_cog, se_sog)};
+}
 
 VelocityCircle fit_velocity_circle(std::span<const GnssLeg> legs) {
     if (legs.size() < 3)

@@ -696,3 +696,247 @@ std::string history_svg(const std::vector<Adjustment>& adjustments, const std::v
 }
 
 }  // namespace binnacle
+
+// ---- 5. the velocity circle of a GNSS swing --------------------------------------------------------
+
+namespace binnacle {
+
+namespace {
+
+/// (east, north) of a unit vector at a direction in degrees true.
+std::array<double, 2> unit_deg(double deg) { return {std::sin(deg_to_rad(deg)), std::cos(deg_to_rad(deg))}; }
+
+/// The exaggeration that makes the largest residual about a tenth of the radius: 1, 2 or 5 × 10ⁿ, ≥ 1.
+double auto_exaggeration(double largest_kn, double radius_kn) {
+    if (!(largest_kn > 0)) return 1.0;
+    const double want = 0.1 * radius_kn / largest_kn;
+    if (want <= 1.0) return 1.0;
+    const double p = std::pow(10.0, std::floor(std::log10(want)));
+    for (double m : {5.0, 2.0, 1.0})
+        if (m * p <= want) return std::min(1000.0, m * p);
+    return p;
+}
+
+std::string knots_text(double v) { return format_number(v, 2) + " kn"; }
+
+}  // namespace
+
+std::string velocity_circle_svg(const GnssSwing& sw, const std::vector<GnssLeg>& legs,
+                                const VelocityCirclePictureOptions& options) {
+    if (legs.size() != sw.legs.size())
+        throw InputError(fmt::format("the picture needs the {} legs the swing was fitted to, got {}", sw.legs.size(),
+                                     legs.size()),
+                         {}, 0, "legs");
+    if (options.residual_exaggeration &&
+        !(std::isfinite(*options.residual_exaggeration) && *options.residual_exaggeration > 0 &&
+          *options.residual_exaggeration <= 1000))
+        throw InputError("the residual exaggeration must be more than 0 and at most 1000", {}, 0, "exaggeration");
+    const double ce = sw.current.east_kn, cn = sw.current.north_kn, V = sw.speed_kn;
+    require_finite(ce, "the current", "current");
+    require_finite(cn, "the current", "current");
+    if (!(std::isfinite(V) && V > 0)) throw InputError("the speed through the water must be positive", {}, 0, "speed");
+
+    struct Leg {
+        double kk, ge, gn, psi, psi_fit, dev, fit, res, m_dev, drift;
+        double ee, en;        // the residual g − ĝ, kn
+        double along, across; // 1-σ of g along and across the COG
+        double cog, sog;
+        bool flagged;
+        long line;
+        std::string note;
+    };
+    std::vector<Leg> L;
+    double largest = 0;
+    for (std::size_t i = 0; i < legs.size(); ++i) {
+        const GnssLeg& in = legs[i];
+        const GnssLegResult& r = sw.legs[i];
+        require_finite(in.cog_deg, "a leg's COG", "cog");
+        require_finite(in.sog_kn, "a leg's SOG", "sog");
+        Leg l{};
+        l.kk = r.compass_course_deg, l.cog = in.cog_deg, l.sog = in.sog_kn;
+        const auto g = unit_deg(in.cog_deg);
+        l.ge = in.sog_kn * g[0], l.gn = in.sog_kn * g[1];
+        l.psi = r.true_heading_deg, l.psi_fit = wrap_360(r.true_heading_deg - r.residual_deg);
+        l.dev = r.deviation_deg, l.fit = r.fitted_deg, l.res = r.residual_deg, l.m_dev = r.m_deviation_deg;
+        l.drift = r.drift_angle_deg;
+        const auto u = unit_deg(l.psi_fit);
+        l.ee = l.ge - (ce + V * u[0]), l.en = l.gn - (cn + V * u[1]);
+        const GnssLegVelocityError e = leg_velocity_error(in, options.swing_options);
+        l.along = e.along_kn, l.across = e.across_kn;
+        l.flagged = r.flagged, l.line = r.line != 0 ? r.line : in.line, l.note = in.note;
+        largest = std::max(largest, std::hypot(l.ee, l.en));
+        L.push_back(l);
+    }
+    const double k = options.residual_exaggeration.value_or(auto_exaggeration(largest, V));
+
+    // The plane: the circle, the origin and the legs, square, on nice ticks.
+    double x0 = std::min({0.0, ce - V}), x1 = std::max({0.0, ce + V});
+    double y0 = std::min({0.0, cn - V}), y1 = std::max({0.0, cn + V});
+    for (const auto& l : L) x0 = std::min(x0, l.ge), x1 = std::max(x1, l.ge), y0 = std::min(y0, l.gn), y1 = std::max(y1, l.gn);
+    const double pad = 0.16 * std::max(x1 - x0, y1 - y0);  // room for the course labels beyond the circle
+    x0 -= pad, x1 += pad, y0 -= pad, y1 += pad;
+    const double step = nice_step(std::max(x1 - x0, y1 - y0), 8);
+    x0 = std::floor(x0 / step) * step, x1 = std::ceil(x1 / step) * step;
+    y0 = std::floor(y0 / step) * step, y1 = std::ceil(y1 / step) * step;
+    const double span = std::max(x1 - x0, y1 - y0);
+    // Centre the smaller range in the square, on whole steps.
+    const double xgrow = std::floor((span - (x1 - x0)) / step / 2) * step, ygrow = std::floor((span - (y1 - y0)) / step / 2) * step;
+    x0 -= xgrow, x1 = x0 + span, y0 -= ygrow, y1 = y0 + span;
+
+    const int W = 1090;
+    const double left = 96, top = 70, side = 560;
+    const double dtop = top + side + 78, dph = 200, dpw = 680;
+    const int H = static_cast<int>(dtop + dph + 96);
+    const std::string title = options.title.empty() ? std::string("GNSS swing: the velocity circle") : options.title;
+    SvgDoc doc(W, H, title);
+    doc.text(W / 2.0, 30, title, "middle", "font-size=\"17\" font-weight=\"bold\" class=\"title\"");
+    doc.raw(fmt::format("<defs><marker id=\"arrow-current\" viewBox=\"0 0 10 10\" refX=\"9\" refY=\"5\" markerWidth=\"8\" "
+                        "markerHeight=\"8\" orient=\"auto-start-reverse\"><path d=\"M0,0 L10,5 L0,10 Z\" fill=\"{}\"/></marker>"
+                        "<marker id=\"arrow-residual\" viewBox=\"0 0 10 10\" refX=\"9\" refY=\"5\" markerWidth=\"6\" "
+                        "markerHeight=\"6\" markerUnits=\"userSpaceOnUse\" orient=\"auto-start-reverse\"><path d=\"M0,0 L10,5 L0,10 Z\" fill=\"{}\"/></marker>"
+                        "</defs>\n",
+                        green, blue));
+    const ChartFrame f{left, top, side, side, x0, x1, y0, y1};
+    const double scale = side / span;  // px per knot, both directions
+    std::vector<AxisTick> xt, yt;
+    const int dec = tick_decimals(step);
+    for (double v : ticks_between(x0, x1, step)) xt.push_back({v, format_number(v, dec)});
+    for (double v : ticks_between(y0, y1, step)) yt.push_back({v, format_number(v, dec)});
+    draw_chart_axes(doc, f, xt, yt, "east, knots (ground velocity)", "north, knots", "velocity");
+    doc.text(f.left + side - 8, f.top + 20, "N \u2191", "end", "font-size=\"14\" font-weight=\"bold\"");
+    doc.line(f.left, f.py(0), f.left + side, f.py(0), "#bbbbbb", 1);
+    doc.line(f.px(0), f.top, f.px(0), f.top + side, "#bbbbbb", 1);
+
+    doc.raw("<g clip-path=\"url(#clip-velocity)\">\n");
+    doc.raw(fmt::format("<circle class=\"velocity-circle\" cx=\"{}\" cy=\"{}\" r=\"{}\"{}{}{} fill=\"none\" stroke=\"{}\" "
+                        "stroke-width=\"2\"/>\n",
+                        svg_coord(f.px(ce)), svg_coord(f.py(cn)), svg_coord(V * scale), data_attr("east-kn", ce),
+                        data_attr("north-kn", cn), data_attr("radius-kn", V), red));
+    // The legs: heading lines, ellipses, the measured velocity, the residual arrows.
+    doc.raw(fmt::format("<g class=\"residuals\"{}>\n", data_attr("exaggeration", k)));
+    for (const auto& l : L) {
+        const std::string colour = l.flagged ? red : dark;
+        doc.raw(fmt::format("<g class=\"leg\"{}{}{}{}{}{}{} data-flagged=\"{}\">\n", data_attr("line", static_cast<double>(l.line)),
+                            data_attr("compass-course", l.kk), data_attr("cog", l.cog), data_attr("sog", l.sog),
+                            data_attr("true-heading", l.psi), data_attr("deviation", l.dev), data_attr("residual", l.res),
+                            l.flagged ? "true" : "false"));
+        std::string tip = fmt::format("compass course {}: COG {}, SOG {}; true heading {}, deviation {} (residual {})",
+                                      course_tick(l.kk), format_course(Course::from_degrees(l.cog)), knots_text(l.sog),
+                                      format_course(Course::from_degrees(l.psi)),
+                                      format_correction(Correction::from_degrees(l.dev), 2), signed_deg(l.res));
+        if (!l.note.empty()) tip += "; " + l.note;
+        doc.raw("<title>" + xml_escape(tip) + "</title>\n");
+        // The heading line from the centre, to the farther of the circle and the leg's point, and its label.
+        const auto u = unit_deg(l.psi);
+        const double reach = std::max(V, std::hypot(l.ge - ce, l.gn - cn));
+        doc.line(f.px(ce), f.py(cn), f.px(ce + reach * u[0]), f.py(cn + reach * u[1]), "#7f8c8d", 1,
+                 "class=\"heading-line\" stroke-dasharray=\"4 3\"" + data_attr("true-heading", l.psi));
+        const double lab = reach + 18.0 / scale;
+        const double lx = f.px(ce + lab * u[0]), ly = f.py(cn + lab * u[1]) + 4;
+        doc.text(lx, ly, course_tick(l.kk), u[0] > 0.3 ? "start" : u[0] < -0.3 ? "end" : "middle",
+                 "font-size=\"11\" class=\"course-label\" fill=\"" + colour + "\"");
+        // The 1-σ ellipse about the measured velocity: semi-axes along and across the COG.
+        doc.raw(fmt::format("<ellipse class=\"leg-ellipse\" cx=\"{}\" cy=\"{}\" rx=\"{}\" ry=\"{}\" "
+                            "transform=\"rotate({} {} {})\"{}{} fill=\"{}\" fill-opacity=\"0.15\" stroke=\"{}\" "
+                            "stroke-width=\"0.8\"/>\n",
+                            svg_coord(f.px(l.ge)), svg_coord(f.py(l.gn)), svg_coord(l.across * scale),
+                            svg_coord(l.along * scale), svg_coord(l.cog), svg_coord(f.px(l.ge)), svg_coord(f.py(l.gn)),
+                            data_attr("along-kn", l.along), data_attr("across-kn", l.across), colour, colour));
+        doc.raw(marker(LegendEntry::Symbol::circle, f.px(l.ge), f.py(l.gn), 3.6, colour,
+                       "class=\"leg-velocity\"" + data_attr("east-kn", l.ge) + data_attr("north-kn", l.gn)));
+        // The residual, exaggerated, from the fitted point on the circle.
+        const auto uf = unit_deg(l.psi_fit);
+        const double fe = ce + V * uf[0], fn = cn + V * uf[1];
+        doc.raw(marker(LegendEntry::Symbol::open_circle, f.px(fe), f.py(fn), 2.5, blue, "class=\"fitted-point\""));
+        doc.line(f.px(fe), f.py(fn), f.px(fe + k * l.ee), f.py(fn + k * l.en), blue, 1.8,
+                 "class=\"residual-arrow\" marker-end=\"url(#arrow-residual)\"" + data_attr("east-kn", l.ee) +
+                     data_attr("north-kn", l.en));
+        doc.raw("</g>\n");
+    }
+    doc.raw("</g>\n");
+    // The origin and the current vector.
+    doc.raw(marker(LegendEntry::Symbol::square, f.px(0), f.py(0), 3.5, dark, "class=\"origin\""));
+    doc.text(f.px(0) - 6, f.py(0) + 16, "0", "end", "font-size=\"11\"");
+    const std::string current_label =
+        fmt::format("current {} {}", format_course(Course::from_degrees(sw.current.set_deg), 0), knots_text(sw.current.drift_kn)) +
+        (sw.current.drift_sd_kn && sw.current.set_sd_deg
+             ? fmt::format(" (\u00b1{:.0f}\u00b0, \u00b1{:.2f} kn)", *sw.current.set_sd_deg, *sw.current.drift_sd_kn)
+             : std::string());
+    if (std::hypot(ce, cn) * scale > 1.0)
+        doc.line(f.px(0), f.py(0), f.px(ce), f.py(cn), green, 2.4,
+                 "class=\"current-vector\" marker-end=\"url(#arrow-current)\"" + data_attr("set", sw.current.set_deg) +
+                     data_attr("drift-kn", sw.current.drift_kn));
+    else
+        doc.raw(fmt::format("<line class=\"current-vector\" x1=\"{0}\" y1=\"{1}\" x2=\"{0}\" y2=\"{1}\"{2}{3}/>\n",
+                            svg_coord(f.px(0)), svg_coord(f.py(0)), data_attr("set", sw.current.set_deg),
+                            data_attr("drift-kn", sw.current.drift_kn)));
+    doc.raw(marker(LegendEntry::Symbol::circle, f.px(ce), f.py(cn), 3, red, "class=\"circle-centre\""));
+    doc.text(f.px(ce) + 8, f.py(cn) - 8, current_label, "start",
+             "font-size=\"12\" font-weight=\"bold\" class=\"current-label\" fill=\"" + green + "\"");
+    doc.raw("</g>\n");
+
+    std::vector<LegendEntry> legend{
+        {fmt::format("circle: speed through the water {}", knots_text(V)), red, LegendEntry::Symbol::line},
+        {"current: origin \u2192 centre", green, LegendEntry::Symbol::line},
+        {"leg: mean ground velocity (COG, SOG), 1-\u03c3 ellipse", dark, LegendEntry::Symbol::circle},
+        {"dashed: the leg's true heading, from the centre", "#7f8c8d", LegendEntry::Symbol::dashed},
+        {fmt::format("residual from the fitted point, \u00d7{:g}", k), blue, LegendEntry::Symbol::line},
+    };
+    if (std::any_of(L.begin(), L.end(), [](const Leg& l) { return l.flagged; }))
+        legend.push_back({"flagged leg: does not fit the circle", red, LegendEntry::Symbol::circle});
+    draw_legend(doc, W - 10, top, legend);
+    doc.text(f.left + side + 24, top + 190, fmt::format("Scale: {:.1f} px per knot, both axes", scale), "start",
+             "font-size=\"12\" fill=\"#444444\"");
+
+    // The deviations panel.
+    const std::vector<double> curve = half_degree_curve(sw.swing.coefficients);
+    double lo = *std::min_element(curve.begin(), curve.end()), hi = *std::max_element(curve.begin(), curve.end());
+    for (const auto& l : L) {
+        lo = std::min({lo, l.dev - l.m_dev, l.dev + l.drift}), hi = std::max({hi, l.dev + l.m_dev, l.dev + l.drift});
+    }
+    lo = std::min(lo, -0.5), hi = std::max(hi, 0.5);
+    const auto [d0, d1, dstep] = nice_axis(lo, hi, 0.06, 5);
+    const ChartFrame df{left, dtop, dpw, dph, 0, 360, d0, d1};
+    std::vector<AxisTick> dt;
+    const int ddec = tick_decimals(dstep);
+    for (double v : ticks_between(d0, d1, dstep)) dt.push_back({v, deviation_tick(v, ddec)});
+    draw_chart_axes(doc, df, course_ticks(), dt, "compass course KK, degrees", "deviation \u03b4, degrees", "deviations");
+    doc.text(df.left + 6, df.top - 8, "The legs' deviations (true heading from the circle) and the fitted curve", "start",
+             "font-size=\"12\" fill=\"#444444\"");
+    doc.line(df.left, df.py(0), df.left + dpw, df.py(0), "#888888", 1);
+    std::vector<double> xs, ys;
+    for (int i = 0; i <= 720; ++i) xs.push_back(0.5 * i), ys.push_back(on_grid(curve, i));
+    doc.raw(chart_path(df, xs, ys, red, 2, "class=\"deviation-curve\"", "deviations"));
+    doc.raw("<g class=\"curve-samples\">\n");
+    for (int i = 0; i <= 720; i += 10)
+        doc.raw(fmt::format("<circle class=\"curve-sample\" cx=\"{}\" cy=\"{}\" r=\"0\"{}{}/>\n", svg_coord(df.px(0.5 * i)),
+                            svg_coord(df.py(on_grid(curve, i))), data_attr("compass-course", 0.5 * i),
+                            data_attr("deviation", on_grid(curve, i))));
+    doc.raw("</g>\n<g class=\"leg-deviations\" clip-path=\"url(#clip-deviations)\">\n");
+    for (const auto& l : L) {
+        const std::string colour = l.flagged ? red : dark;
+        const double x = df.px(l.kk);
+        doc.raw(marker(LegendEntry::Symbol::open_circle, x, df.py(l.dev + l.drift), 3, grey,
+                       "class=\"cog-deviation\"" + data_attr("compass-course", l.kk) +
+                           data_attr("deviation", l.dev + l.drift)));
+        doc.line(x, df.py(l.dev - l.m_dev), x, df.py(l.dev + l.m_dev), colour, 1.2, "class=\"error-bar\"");
+        doc.raw(marker(LegendEntry::Symbol::circle, x, df.py(l.dev), 3.6, colour,
+                       "class=\"leg-deviation\"" + data_attr("compass-course", l.kk) + data_attr("deviation", l.dev) +
+                           data_attr("fitted", l.fit) + data_attr("residual", l.res)));
+    }
+    doc.raw("</g>\n");
+    draw_legend(doc, W - 10, dtop,
+                {{"fitted curve", red, LegendEntry::Symbol::line},
+                 {"leg's deviation \u00b1 its error", dark, LegendEntry::Symbol::circle},
+                 {"COG taken for the heading", grey, LegendEntry::Symbol::open_circle}});
+
+    std::string note = coefficient_note(sw.swing.coefficients, TableLabel{{}, {}, options.note});
+    doc.text(left + dpw / 2, dtop + dph + 62, note, "middle", "font-size=\"12\" fill=\"#444444\" class=\"note\"");
+    doc.text(left + dpw / 2, dtop + dph + 80,
+             fmt::format("{} legs; speed through the water {}{}; {}", L.size(), knots_text(V),
+                         sw.speed_sd_kn ? fmt::format(" \u00b1 {:.2f} kn", *sw.speed_sd_kn) : std::string(), current_label),
+             "middle", "font-size=\"12\" fill=\"#444444\"");
+    return doc.finish();
+}
+
+}  // namespace binnacle

@@ -7,7 +7,7 @@ target_link_libraries(binnacle_svg_test_util PUBLIC binnacle_test_support)
 target_precompile_headers(binnacle_svg_test_util REUSE_FROM binnacle_test_support)
 binnacle_test_suite(binnacle_render_tests LABELS unit render TIMEOUT 300
   SOURCES test_svg_plot.cpp test_pictures_curve.cpp test_pictures_napier.cpp test_pictures_accuracy.cpp
-          test_pictures_history.cpp
+          test_pictures_history.cpp test_pictures_gnss.cpp
   LINK binnacle_svg_test_util)
 binnacle_test_suite(binnacle_render_cli_tests LABELS cli render TIMEOUT 300
   SOURCES test_pictures_cli.cpp test_card.cpp

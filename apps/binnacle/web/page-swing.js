@@ -2,8 +2,9 @@
 // and save it to the record as the selected compass's full adjustment.
 import {
   $, fill, fmtText, h, apiPost, apiSvg, showPicture, say, debounce, csvField, textOf, numberOf, today,
-  fmtCourse, fmtDev, fmtCoef, fmtDeg, fmtNum,
+  fmtCourse, fmtDev, fmtCoef, fmtDeg, fmtNum, csvSplit,
 } from './util.js';
+import * as gnss from './page-swing-gnss.js';
 
 const DRAFT_KEY = 'binnacle.swing.draft';
 let ctx;
@@ -42,6 +43,8 @@ export function init(c) {
   $('#swing-limit').addEventListener('input', () => { lastCsv = null; analyzeSoon(); });
   $('#swing-save-form').addEventListener('submit', save);
   $('#swing-date').value = today();
+  for (const r of document.querySelectorAll('input[name="swing-mode"]')) r.addEventListener('change', setMode);
+  gnss.init(c);
   const tbody = $('#swing-rows');
   tbody.addEventListener('input', changed);
   tbody.addEventListener('keydown', (e) => {
@@ -58,7 +61,16 @@ export function init(c) {
 
 export function show() {
   updateSaveState();
+  setMode();
   if (lastCsv === null) analyzeSoon();
+}
+
+/** "With a gyro or bearings" (the deviations typed) or "GNSS legs" (page-swing-gnss.js). */
+function setMode() {
+  const gnssMode = $('#swing-mode-gnss').checked;
+  $('#swing-gyro-mode').hidden = gnssMode;
+  $('#swing-gnss-mode').hidden = !gnssMode;
+  if (gnssMode) gnss.show();
 }
 
 function rows() {
@@ -314,22 +326,6 @@ async function save(event) {
   } catch (e) {
     say(msg, e.message);
   }
-}
-
-/** One CSV line into fields (double quotes may hold commas; "" is a quote). */
-function csvSplit(line) {
-  const out = [];
-  let cur = '';
-  let quoted = false;
-  for (let i = 0; i < line.length; i++) {
-    const ch = line[i];
-    if (quoted) {
-      if (ch === '"' && line[i + 1] === '"') { cur += '"'; i++; } else if (ch === '"') quoted = false; else cur += ch;
-    } else if (ch === '"') quoted = true;
-    else if (ch === ',') { out.push(cur); cur = ''; } else cur += ch;
-  }
-  out.push(cur);
-  return out.map((f) => f.trim());
 }
 
 /** Reads a swing CSV (examples/swing.csv's format) from the user's disk into the rows; nothing is uploaded. */

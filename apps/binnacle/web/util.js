@@ -50,6 +50,12 @@ let offered = null;
 export function setOffered(info) {
   offered = new Map((info.commands || []).map((c) => [c.path, new Set([...(c.options || []), ...(c.stdin_options || [])])]));
 }
+/** True when the server offers the command (and the option, when named): for controls that depend on it. */
+export function offers(command, option) {
+  if (!offered) return false;
+  const known = offered.get(command);
+  return Boolean(known) && (option === undefined || known.has(option));
+}
 function checkOptions(command, options) {
   if (!offered) return;
   const known = offered.get(command);
@@ -310,4 +316,20 @@ export function textOf(input) {
 /** A record date (YYYY-MM-DD) as shown: unchanged, ISO dates are unambiguous on any bridge. */
 export function fmtDate(s) {
   return s ? String(s) : '—';
+}
+
+/** One CSV line into fields (double quotes may hold commas; "" is a quote). */
+export function csvSplit(line) {
+  const out = [];
+  let cur = '';
+  let quoted = false;
+  for (let i = 0; i < line.length; i++) {
+    const ch = line[i];
+    if (quoted) {
+      if (ch === '"' && line[i + 1] === '"') { cur += '"'; i++; } else if (ch === '"') quoted = false; else cur += ch;
+    } else if (ch === '"') quoted = true;
+    else if (ch === ',') { out.push(cur); cur = ''; } else cur += ch;
+  }
+  out.push(cur);
+  return out.map((f) => f.trim());
 }

@@ -57,6 +57,11 @@ struct GnssReference {
     double sd_deg = 0.3;            ///< its standard error, degrees (> 0)
 };
 
+/// Parses the reference as --reference takes it: "KK,DEV[,SD]", the compass course (045, NE, 45°30'),
+/// the deviation observed there (1.5E, 2W, -0.8) and its standard error in degrees (> 0, at most 10;
+/// default 0.3). Throws InputError naming `source` and the part at fault.
+GnssReference parse_gnss_reference(const std::string& text, const std::string& source);
+
 struct GnssSwingOptions {
     double variation_deg = 0;  ///< for legs without their own, easterly positive
     /// Standard errors of the leg means, when the leg does not give its own sample standard deviations.
@@ -134,6 +139,16 @@ inline constexpr std::size_t gnss_legs_csv_max_rows = 10000;
 /// 45°30'), the variation as 3.5E or -3.5. `source` names the input in messages. Throws InputError naming
 /// the line, the column and the reason.
 std::vector<GnssLeg> read_gnss_legs_csv(std::istream& in, const std::string& source);
+
+/// The standard errors of one leg's mean ground velocity (knots), as gnss_swing weighs it: along the track
+/// the SOG's, sog_sd/√n; across it the COG's times the SOG, sog·cog_sd/√n, never less than the SOG's (a
+/// GNSS velocity's noise is about the same in every direction). The leg's own sds, else the options'.
+/// What the velocity-circle picture draws as each leg's 1-σ error ellipse (render/pictures.hpp).
+struct GnssLegVelocityError {
+    double along_kn = 0;   ///< along the COG
+    double across_kn = 0;  ///< across it
+};
+GnssLegVelocityError leg_velocity_error(const GnssLeg& leg, const GnssSwingOptions& options);
 
 /// The velocity-circle swing. Needs at least 5 legs on distinct compass courses around the circle (A…E):
 /// throws InputError naming the reason for fewer, for legs all within one half circle, for a SOG ≤ 0, or

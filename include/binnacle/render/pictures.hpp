@@ -1,6 +1,7 @@
 // binnacle/render/pictures.hpp -- the pictures adjusters use, as standalone SVG documents with real <text>
 // (docs/pictures.md): the deviation curve against the observations, the Napier diagram, the accuracy of
-// the single-course method by compass course (the seed's Fig. 1), and the history of B and C.
+// the single-course method by compass course (the seed's Fig. 1), the history of B and C, and the
+// velocity circle of a GNSS swing.
 //
 // Conventions (docs/conventions.md): degrees at this edge, radians inside; deviation easterly positive,
 // labelled in the navigator's notation ("2°E", "1.5°W"); courses in three digits ("045°").
@@ -18,6 +19,7 @@
 
 #include "binnacle/single_course/accuracy.hpp"
 #include "binnacle/core/coefficients.hpp"
+#include "binnacle/core/gnss_swing.hpp"
 #include "binnacle/core/observation.hpp"
 #include "binnacle/record/record.hpp"
 #include "binnacle/single_course/single_course.hpp"
@@ -145,5 +147,46 @@ struct HistoryPictureOptions {
 /// Throws InputError (field "date") for a date that is not YYYY-MM-DD, or a non-finite value.
 std::string history_svg(const std::vector<Adjustment>& adjustments, const std::vector<Actualization>& actualizations,
                         const HistoryPictureOptions& options = {});
+
+// ---- 5. the velocity circle of a GNSS swing ----------------------------------------------------------
+
+struct VelocityCirclePictureOptions {
+    std::string title;  ///< a default when empty
+    std::string note;   ///< appended to the note line (the legs' source)
+    /// The options the swing was fitted with: the legs' default COG/SOG standard deviations, for the
+    /// error ellipses (leg_velocity_error).
+    GnssSwingOptions swing_options;
+    /// How many times the residual arrows are drawn longer than they are (> 0, at most 1000); nullopt:
+    /// chosen so that the largest is about a tenth of the circle's radius (1, 2 or 5 × 10ⁿ, at least 1).
+    /// The factor is written in the legend and on <g class="residuals" data-exaggeration>.
+    std::optional<double> residual_exaggeration;
+};
+
+/// The velocity circle of a GNSS swing (core/gnss_swing.hpp; docs/gnss-swing.md), two panels.
+///
+/// Above, the plane of ground velocities in knots, north up and east to the right at one scale in both
+/// directions (ticks in knots on both axes; frame "velocity", data x = east, y = north): the fitted circle
+/// of radius V (the speed through the water) about the current c; the origin; the current vector from the
+/// origin to the centre, labelled with its set (degrees true, where it flows to) and drift; each leg's
+/// measured mean ground velocity gᵢ (COG, SOG) as a dot with its 1-σ error ellipse (leg_velocity_error:
+/// along and across the COG); the leg's line from the centre in the direction of its true heading ψᵢ (the
+/// direction of gᵢ − c), labelled beyond the circle with the compass course steered; and the residual
+/// eᵢ = gᵢ − ĝᵢ, ĝᵢ = c + V·u(ψ̂ᵢ) the fitted curve's point on the circle (ψ̂ᵢ = ψᵢ − residualᵢ), as an
+/// arrow from ĝᵢ of k·eᵢ (k the stated exaggeration). A flagged leg is drawn in red.
+/// Below, the legs' deviations δᵢ (dots with ±m_δᵢ bars) against the compass course with the fitted
+/// curve (frame "deviations", as deviation_curve_svg), and, as open circles, what taking COG for the
+/// heading would have given (δᵢ + drift angleᵢ).
+/// Markup: <circle class="velocity-circle" data-east-kn data-north-kn data-radius-kn>; <line
+/// class="current-vector" data-set data-drift-kn>; per leg <g class="leg" data-line data-compass-course
+/// data-cog data-sog data-true-heading data-deviation data-residual data-flagged> holding a <title> (its
+/// note), <circle class="leg-velocity" data-east-kn data-north-kn>, <ellipse class="leg-ellipse"
+/// data-along-kn data-across-kn>, <line class="heading-line">, <line class="residual-arrow"
+/// data-east-kn data-north-kn> (the unexaggerated eᵢ); <circle class="leg-deviation" data-compass-course
+/// data-deviation data-fitted data-residual>, <circle class="cog-deviation" …>; <circle
+/// class="curve-sample" data-compass-course data-deviation> every 5°.
+/// Throws InputError when the legs are not the ones the swing was fitted to (their number differs), or
+/// for a bad exaggeration; DomainError for an unphysical curve.
+std::string velocity_circle_svg(const GnssSwing& swing, const std::vector<GnssLeg>& legs,
+                                const VelocityCirclePictureOptions& options = {});
 
 }  // namespace binnacle
