@@ -185,7 +185,13 @@ int run_gnss(const GnssPlotOptions& o) {
     so.variation_deg = with_option("--variation", [&] { return Correction::parse(o.variation).degrees(); });
     if (!o.reference.empty()) so.reference = parse_gnss_reference(o.reference, "--reference");
     return blame(source, [&] {
-        const GnssSwing sw = gnss_swing(legs, so);
+        const GnssSwing sw = [&] {
+            try {
+                return gnss_swing(legs, so);
+            } catch (const InputError& e) {
+                throw e.with_context(source, 0, "");  // "3 legs: …" names the legs' file
+            }
+        }();
         VelocityCirclePictureOptions p;
         p.title = o.title.empty() ? (o.legs == "-" ? std::string("GNSS swing: the velocity circle")
                                                    : "GNSS swing: the velocity circle of " + source)

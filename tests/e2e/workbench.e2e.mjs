@@ -473,6 +473,79 @@ async function main() {
     await page.screenshot({ path: path.join(outDir, 'workbench-swing-sample.png'), fullPage: true });
   });
 
+  // ---- The GNSS swing (no gyro): examples/gnss-legs.csv, made from 6 kn through the water in a current of
+  // 0.8 kn setting 070° (east 0.752, north 0.274 kn) with 0.02 kn of noise in each velocity.
+  await step('Swing, GNSS mode: the legs CSV opened, the velocity circle drawn', async () => {
+    await page.click('#nav-swing');
+    await page.check('#swing-mode-gnss');
+    await page.waitForSelector('#swing-gnss-mode:not([hidden])');
+    if (await page.isVisible('#swing-gyro-mode')) fail('the gyro swing is still shown in GNSS mode');
+    await page.fill('#gnss-variation', '4.5E');
+    await page.setInputFiles('#gnss-open', path.join(root, 'examples/gnss-legs.csv'));
+    await page.waitForFunction(() => {
+      const img = document.querySelector('#gnss-circle');
+      return img && !img.hidden && img.complete && img.naturalWidth > 0;
+    });
+    const rows = await page.$$eval('#gnss-rows tr', (t) => t.length);
+    if (rows !== 8) fail(`the legs table has ${rows} rows, expected 8`);
+    // The picture the page asked for, fetched again as the page does (the page's CSP keeps its blob: URL to <img>).
+    const legsCsv = readFileSync(path.join(root, 'examples/gnss-legs.csv'), 'utf8');
+    const circle = await page.evaluate(async (csv) => {
+      const r = await fetch('/api/plot/gnss', { method: 'POST', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify({ stdin: csv, variation: '4.5E' }) });
+      const svg = await r.text();
+      const doc = new DOMParser().parseFromString(svg, 'image/svg+xml');
+      const c = doc.querySelector('circle.velocity-circle');
+      return { east: c.getAttribute('data-east-kn'), north: c.getAttribute('data-north-kn'), radius: c.getAttribute('data-radius-kn'), legs: doc.querySelectorAll('circle.leg-velocity').length };
+    }, legsCsv);
+    near('the circle\'s centre, east', circle.east, 0.752, 0.05);
+    near('the circle\'s centre, north', circle.north, 0.274, 0.05);
+    near('the circle\'s radius', circle.radius, 6.0, 0.05);
+    if (circle.legs !== 8) fail(`the picture shows ${circle.legs} legs, expected 8`);
+    const logShown = await page.isVisible('#gnss-log-label');
+    const offersLog = await page.evaluate(async () => {
+      const info = await (await fetch('/api/info')).json();
+      const c = (info.commands || []).find((x) => x.path === 'swing/gnss');
+      return Boolean(c && (c.stdin_options || []).includes('log'));
+    });
+    if (logShown !== offersLog) fail(`the log upload is ${logShown ? 'shown' : 'hidden'} but swing gnss --log is ${offersLog ? '' : 'not '}offered`);
+    await page.screenshot({ path: path.join(outDir, 'workbench-swing-gnss.png'), fullPage: true });
+  });
+
+  // Needs `binnacle swing gnss` (issue 16, another branch): runs when the server offers it, else says SKIPPED.
+  await step('Swing, GNSS mode: the numbers of swing gnss --json (GNSS_SWING_NUMBERS)', async () => {
+    const offered = await page.evaluate(async () => {
+      const info = await (await fetch('/api/info')).json();
+      return (info.commands || []).some((x) => x.path === 'swing/gnss');
+    });
+    if (!offered) {
+      console.log('    SKIPPED: this binnacle has no `swing gnss` yet (GNSS_SWING_NUMBERS runs once it does)');
+      return;
+    }
+    const expected = JSON.parse(cli(['swing', 'gnss', path.join(root, 'examples/gnss-legs.csv'), '--variation', '4.5E', '--json']));
+    await page.waitForFunction((b) => Math.abs(Number(document.querySelector('#gnss-B').dataset.value) - b) < 1e-6, expected.coefficients.B);
+    for (const k of ['A', 'B', 'C', 'D', 'E']) near(`GNSS ${k}`, await page.getAttribute(`#gnss-${k}`, 'data-value'), expected.coefficients[k], 1e-6);
+    near('the current\'s drift', await page.getAttribute('#gnss-current', 'data-drift'), 0.8, 0.05);
+    near('the speed through the water', await page.getAttribute('#gnss-speed', 'data-value'), 6.0, 0.05);
+    const dev = await page.getAttribute('#gnss-rows tr[data-row="3"] .r-deviation', 'data-value');
+    near('leg 3\'s deviation', dev, expected.legs[2].deviation, 1e-6);
+  });
+
+  await step('Swing, GNSS mode: an error names the leg; back to the gyro mode', async () => {
+    const mark = badResponses.length;
+    const markC = consoleErrors.length;
+    const good = await page.inputValue('#gnss-cog-4');
+    await page.fill('#gnss-cog-4', '13x');
+    await page.waitForSelector('#gnss-error:not([hidden])');
+    const msg = await page.textContent('#gnss-error');
+    if (!/Leg 4\b/.test(msg)) fail(`the error "${msg}" does not name leg 4`);
+    await page.fill('#gnss-cog-4', good);
+    await page.waitForSelector('#gnss-error', { state: 'hidden' });
+    badResponses.push(...badResponses.splice(mark).filter((r) => !/\/api\/(plot\/gnss|swing\/gnss): HTTP 400$/.test(r)));
+    consoleErrors.push(...consoleErrors.splice(markC).filter((m) => !/status of 400/.test(m)));
+    await page.check('#swing-mode-gyro');
+    await page.waitForSelector('#swing-gyro-mode:not([hidden])');
+  });
+
   // ---- Record text that is long, bidirectional or looks like HTML. -------------------------------------
   const longName = `Long ${'x'.repeat(195)}`; // 200 characters, the record's limit, one unbreakable word
   const htmlNames = ['<b>x</b>', '<img src=x onerror=alert(1)>'];

@@ -1,6 +1,8 @@
 // `binnacle plot` end to end: the four pictures from files, standard input and the compass record built
 // with the CLI, and hostile input (exit 2, one line on stderr, nothing on stdout, no file written).
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -262,8 +264,54 @@ TEST_F(PlotCli, HostileInput) {
     EXPECT_FALSE(std::filesystem::exists(dir() / "none.db"));  // read-only: nothing created
 }
 
+TEST_F(PlotCli, GnssVelocityCircleFromTheLegsFileAndStandardInput) {
+    const std::string legs = (clitest::examples_dir() / "gnss-legs.csv").string();
+    const std::string svg = ok({"plot", "gnss", legs, "--variation", "4.5E"});
+    expect_well_formed_svg(svg, "plot gnss");
+    // examples/gnss-legs.csv: 6 kn through the water, a current of 0.8 kn setting 070° (east 0.752, north
+    // 0.274 kn), 0.02 kn of noise in each leg's velocity.
+    const auto c = with_class(elements(svg, "circle"), "velocity-circle");
+    ASSERT_EQ(c.size(), 1u);
+    EXPECT_NEAR(c[0].num("data-east-kn"), 0.752, 0.05);
+    EXPECT_NEAR(c[0].num("data-north-kn"), 0.274, 0.05);
+    EXPECT_NEAR(c[0].num("data-radius-kn"), 6.0, 0.05);
+    EXPECT_EQ(with_class(elements(svg, "circle"), "leg-velocity").size(), 8u);
+    EXPECT_TRUE(has_text_containing(svg, "variation 4.5°E"));
+    EXPECT_TRUE(has_text(svg, "GNSS swing: the velocity circle of " + legs));
+    // The same from standard input, a stated exaggeration and a reference, into a file.
+    std::ifstream in(legs, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ASSERT_FALSE(text.empty());
+    const RunResult r = bn({"plot", "gnss", "-", "--variation", "4.5E", "--exaggeration", "20", "--reference",
+                            "090,3.6E,0.3", "-o", "circle.svg"},
+                           text);
+    ASSERT_EQ(r.exit_code, 0) << r.describe();
+    EXPECT_EQ(r.out, "");
+    const std::string file = read_file("circle.svg");
+    expect_well_formed_svg(file, "plot gnss -o");
+    EXPECT_TRUE(has_text(file, "residual from the fitted point, \u00d720"));
+    EXPECT_TRUE(has_text_containing(file, "reference 3.6\u00b0E on 090\u00b0"));
+}
+
+TEST_F(PlotCli, GnssHostileInput) {
+    const std::string legs = (clitest::examples_dir() / "gnss-legs.csv").string();
+    write_file("few.csv", "compass_course,cog,sog\n000,5,6\n090,95,6\n180,185,6\n");
+    write_file("bad.csv", "compass_course,cog,sog\n000,5,6\n045,5x,6\n");
+    refused({"plot", "gnss", legs}, std::nullopt, "--variation");  // required
+    refused({"plot", "gnss", legs, "--variation", "4.5Q", "-o", "out.svg"}, std::nullopt, "--variation");
+    refused({"plot", "gnss", "few.csv", "--variation", "0", "-o", "out.svg"}, std::nullopt, "few.csv");
+    refused({"plot", "gnss", "bad.csv", "--variation", "0"}, std::nullopt, "bad.csv:3");
+    refused({"plot", "gnss", "missing.csv", "--variation", "0"}, std::nullopt, "missing.csv");
+    refused({"plot", "gnss", "-", "--variation", "0"}, std::string("garbage\n\x01\n"));
+    refused({"plot", "gnss", legs, "--variation", "0", "--reference", "090"}, std::nullopt, "--reference");
+    refused({"plot", "gnss", legs, "--variation", "0", "--reference", "090,1E,0"}, std::nullopt, "--reference");
+    refused({"plot", "gnss", legs, "--variation", "0", "--reference", "400,1E"}, std::nullopt, "--reference");
+    refused({"plot", "gnss", legs, "--variation", "0", "--exaggeration", "0"});
+    refused({"plot", "gnss", legs, "--variation", "0", "--exaggeration", "nan", "-o", "out.svg"});
+}
+
 TEST_F(PlotCli, HelpHasExamples) {
-    for (const char* sub : {"curve", "napier", "accuracy", "history"}) {
+    for (const char* sub : {"curve", "napier", "accuracy", "history", "gnss"}) {
         const RunResult r = bn({"plot", sub, "--help"});
         EXPECT_EQ(r.exit_code, 0) << r.describe();
         EXPECT_NE(r.out.find("Examples:"), std::string::npos) << sub;
