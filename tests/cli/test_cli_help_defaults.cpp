@@ -183,6 +183,7 @@ std::vector<DefaultCheck> checks() {
     const std::vector<std::string> p_curve{"plot", "curve", "--swing", "swing.csv"};
     const std::vector<std::string> p_napier{"plot", "napier", "--swing", "swing.csv"};
     const std::vector<std::string> p_acc{"plot", "accuracy"};
+    const std::vector<std::string> p_gnss{"plot", "gnss", "gnss-legs.csv", "--variation", "4.5E"};
     const std::vector<std::string> card = plus({"card", "--vessel", "9074729"}, db);
     const std::vector<std::string> card_svg = plus(card, {"--format", "svg", "--date", "2027-12-01"});
     const std::vector<std::string> study{"study", "single-course"};
@@ -361,6 +362,8 @@ std::vector<DefaultCheck> checks() {
             "History of B and C: Example, standard compass", "x").says("what it shows, and of which table").in("record.db"),
         val("plot history", "--compass", plus({"plot", "history", "--vessel", "9074729"}, db), "standard", "steering")
             .says("the vessel's only or standard compass").in("record.db"),
+        val("plot gnss", "--title", p_gnss, "GNSS swing: the velocity circle of gnss-legs.csv", "x")
+            .says("what it shows, and of which legs"),
         // card
         val("card", "--compass", card_svg, "standard", "steering").says("the vessel's standard or only compass").in("record.db"),
         val("card", "--format", plus(card, {"--date", "2027-12-01"}), "pdf", "svg").says("else pdf").in("record.db")
@@ -389,6 +392,8 @@ std::vector<Exempt> exempt() {
         {"serve", "--jobs", "shown only by five commands at once, each long enough to queue: the workbench"},
         {"options", "COMMAND", "no words name every command: HelpDefaults.OptionsWithoutACommandListsEveryCommand"},
         {"options", "--json", "names the JSON key \"default\", states no default"},
+        {"plot gnss", "--exaggeration", "no value gives the automatic choice (a largest arrow of about a tenth of the "
+                                        "radius): VelocityCirclePicture.ResidualArrowsAtTheStatedExaggeration checks it"},
     };
 }
 /// The options of every command, from `binnacle options --json`: command → option name → description.
@@ -422,6 +427,7 @@ protected:
         ::unsetenv("BINNACLE_DATA");
         ::unsetenv("BINNACLE_DB");
         write_file("swing.csv", slurp(examples_dir() / "swing.csv"));
+        write_file("gnss-legs.csv", slurp(examples_dir() / "gnss-legs.csv"));
         write_file("ship.json", slurp(examples_dir() / "ship.json"));
         write_file("correctors.json", slurp(examples_dir() / "correctors.json"));
         write_file("geometry.json", slurp(examples_dir() / "binnacle_geometry.json"));
