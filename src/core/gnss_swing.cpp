@@ -2,6 +2,7 @@
 #include "binnacle/core/gnss_swing.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -13,6 +14,7 @@
 #include "binnacle/core/angle.hpp"
 #include "binnacle/core/error.hpp"
 #include "binnacle/core/model.hpp"
+#include "binnacle/core/text.hpp"
 #include "least_squares.hpp"
 
 namespace binnacle {
@@ -239,7 +241,14 @@ GnssReference parse_gnss_reference(const std::string& text, const std::string& s
     if (std::fabs(r.deviation_deg) > 90.0)
         throw InputError("the deviation DEV of KK,DEV,SD must be within ±90°", source);
     if (parts.size() == 3) {
-        r.sd_deg = part("the standard error SD", [&] { return Correction::parse(parts[2]).degrees(); });
+        r.sd_deg = part("the standard error SD", [&] {
+            double v = 0;
+            const std::string& t = parts[2];
+            const auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), v, std::chars_format::fixed);
+            if (t.empty() || ec != std::errc() || p != t.data() + t.size())
+                throw InputError(fmt::format("\"{}\" is not a number of degrees", quote_input(t.substr(0, 30))));
+            return v;
+        });
         if (!(std::isfinite(r.sd_deg) && r.sd_deg > 0.0 && r.sd_deg <= 10.0))
             throw InputError("the standard error SD of KK,DEV,SD must be more than 0° and at most 10°", source);
     }
