@@ -51,6 +51,9 @@ add_library(binnacle_cli_common OBJECT
   apps/binnacle/main.cpp
   apps/binnacle/cli_common.cpp
   apps/binnacle/report.cpp
+  apps/binnacle/variation_input.cpp
+  apps/binnacle/gnss_swing_report.cpp
+  apps/binnacle/cmd_swing_gnss.cpp
   apps/binnacle/single_course_inputs.cpp
   apps/binnacle/cmd_actualize.cpp
   apps/binnacle/cmd_accuracy.cpp

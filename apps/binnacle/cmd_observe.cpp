@@ -22,6 +22,7 @@
 #include "binnacle/sea/sun.hpp"
 #include "binnacle/core/swing_csv.hpp"
 #include "commands.hpp"
+#include "variation_input.hpp"
 
 namespace binnacle::cli {
 
@@ -71,18 +72,10 @@ double parse_course_option(const std::string& text, const char* option) {
     return with_option(option, [&] { return Course::parse(text).degrees(); });
 }
 
-/// The variation: as given, or from WMM2025 at `where` and `year` (binnacle/sea/observation.hpp).
+/// The variation: as given, or from WMM2025 at `where` and `year` (variation_input.hpp).
 ObservationVariation resolve_variation(const Common& c, const std::optional<GeoPosition>& where, double year) {
     const std::optional<double> m = c.m_variation >= 0 ? std::optional<double>(c.m_variation) : std::nullopt;
-    if (names_wmm(c.variation)) {
-        if (!where)
-            throw InputError("--variation WMM needs the position of the observation (--lat/--lon)", "--variation");
-        const std::string dir = c.data_dir.empty() ? GeomagneticModel::default_data_dir() : c.data_dir;
-        const GeomagneticModel model("wmm2025", dir);
-        return with_option("--variation", [&] { return model_variation(model, *where, year, m); });
-    }
-    const double deg = with_option("--variation", [&] { return Correction::parse(c.variation).degrees(); });
-    return with_option("--variation", [&] { return given_variation(deg, m); });
+    return cli::resolve_variation(c.variation, m, where, year, c.data_dir);
 }
 
 /// A library call whose errors name the request's time or latitude: named as the options.
@@ -105,9 +98,7 @@ std::string iso_date_or_empty(const std::string& date) {
     return iso ? date : std::string();
 }
 
-double year_of(const Common& c) {
-    return c.date.empty() ? today_decimal_year() : with_option("--date", [&] { return parse_decimal_year(c.date); });
-}
+double year_of(const Common& c) { return decimal_year_option(c.date); }
 
 /// What every method produces: the library's result, the observation line, and what the command prints.
 struct Result {
@@ -502,14 +493,7 @@ struct HeadingOptions {
     double m_compass = 0.5, m_reference = -1, sog = -1, min_speed = 4, drift = 1.0, sog_noise = 0.1;
 };
 
-std::optional<GeoPosition> optional_position(const HeadingOptions& o) {
-    if (o.lat.empty() != o.lon.empty())
-        throw InputError("give both --lat and --lon, or neither", o.lat.empty() ? "--lon" : "--lat");
-    if (o.lat.empty()) return std::nullopt;
-    GeoPosition p{with_option("--lat", [&] { return parse_latitude(o.lat); }), 0};
-    p.lon_deg = wrap_180(with_option("--lon", [&] { return parse_longitude(o.lon); }));
-    return p;
-}
+std::optional<GeoPosition> optional_position(const HeadingOptions& o) { return cli::optional_position(o.lat, o.lon); }
 
 enum class HeadingKind { gyro, gnss, cog };
 

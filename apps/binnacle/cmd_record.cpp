@@ -10,11 +10,13 @@
 #include "binnacle/record/entries.hpp"
 #include "binnacle/record/record.hpp"
 #include "binnacle/core/swing_csv.hpp"
+#include "binnacle/sea/geomagnetism.hpp"
 #include "binnacle/core/text.hpp"
 #include "commands.hpp"
 #include "corrector_input.hpp"
 #include "report.hpp"
 #include "single_course_inputs.hpp"
+#include "swing_gnss.hpp"
 
 namespace binnacle::cli {
 
@@ -202,12 +204,15 @@ Runner add_swing(CLI::App& app) {
         std::optional<double> lat, lon, h_nt, z_nt;
         std::vector<std::string> correctors;
         bool json = false;
+        bool gnss = false;
+        GnssSwingInputs gnss_in;
     };
     auto o = std::make_shared<O>();
-    CLI::App* cmd = app.add_subcommand("swing", "full adjustments: analyse a swing and keep it in the record");
+    CLI::App* cmd = app.add_subcommand("swing", "full adjustments: analyse a swing and keep it in the record; the GNSS swing");
     cmd->require_subcommand(1);
     CLI::App* rec = cmd->add_subcommand("record", "analyse a swing CSV and store it as the compass's full adjustment");
-    rec->add_option("INPUT", o->input, "swing CSV (as for binnacle analyze); - for stdin")->required();
+    rec->add_option("INPUT", o->input, "swing CSV (as for binnacle analyze), or with --gnss the legs CSV of binnacle "
+                                       "swing gnss; - for stdin")->required();
     rec->add_option("--vessel", o->vessel, "name, IMO number or #id")->required();
     rec->add_option("--compass", o->compass, "compass name or #id (default: the vessel's standard compass)");
     rec->add_option("--date", o->date, "date of the swing, YYYY-MM-DD (default today)");
@@ -226,25 +231,56 @@ Runner add_swing(CLI::App& app) {
                     "--new-correctors writes); with --corrector, both are kept")->check(names_file());
     rec->add_option("--source", o->source, "how the deviations were found (for lines without a source column)");
     rec->add_option("--note", o->note, "free text");
+    rec->add_flag("--gnss", o->gnss,
+                  "INPUT is the legs of a GNSS swing (binnacle swing gnss): the legs' deviations from the velocity "
+                  "circle are the observations, the current and the speed go in the note; needs --variation");
+    CLI::Option* gnss_variation = add_gnss_swing_options(rec, o->gnss_in, false);
     add_db_option(rec, o->db);
     rec->add_flag("--json", o->json, "print JSON");
+    const Runner gnss_run = add_swing_gnss(cmd);
+    CLI::App* gnss_cmd = cmd->get_subcommand("gnss");
     describe(*cmd,
              "  binnacle swing record examples/swing.csv --vessel 9074729 --compass standard --date 2026-11-28 \\\n"
              "      --place \"Szczecin\" --adjuster \"J. Kowalski\" --corrector \"B magnets;2;red forward;tray 3\"\n"
              "  binnacle swing record check-swing.csv --vessel 9074729 --correctors-file new-correctors.json\n"
              "Record the swing made at the end of a full adjustment (binnacle adjust), with H_k/H on each heading: its\n"
-             "λ, A, D, E and M, N, U, V are what the single-course method restores B and C from.\n");
-    return [o]() {
+             "λ, A, D, E and M, N, U, V are what the single-course method restores B and C from.\n"
+             "  binnacle swing record examples/gnss_legs.csv --gnss --variation 4.5E --vessel 9074729 --date 2026-05-02\n"
+             "A GNSS swing (no gyro; binnacle swing gnss) is kept like any swing: its legs' deviations, the\n"
+             "coefficients and standard errors of the joint fit, and the current and the speed in the note.\n");
+    return [o, rec, gnss_variation, gnss_run, gnss_cmd]() {
+        if (gnss_cmd->parsed()) return gnss_run();
         const std::string date = o->date.empty() ? iso_date_from_days(today_days()) : o->date;
         (void)days_from_iso_date(date, "--date");
-        const std::string text = read_input(o->input);
-        std::istringstream in(text);
-        const auto obs = read_swing_csv(in, display_name(o->input));
+        std::vector<Observation> obs;
         SwingAnalysis an;
-        try {
-            an = analyze_swing(obs);
-        } catch (const InputError& e) {
-            throw e.with_context(display_name(o->input), 0, "");
+        std::string gnss_note;
+        if (o->gnss) {
+            if (gnss_variation->count() == 0)
+                throw InputError("a GNSS swing needs the variation (4.5E, 2W, -2 or WMM)", "--variation");
+            std::optional<GeoPosition> where;
+            if (o->lat.has_value() != o->lon.has_value())
+                throw InputError("give both --lat and --lon, or neither", o->lat ? "--lon" : "--lat");
+            if (o->lat) where = GeoPosition{*o->lat, *o->lon};
+            const GnssSwingRun run =
+                run_gnss_swing(o->input, o->gnss_in, where, decimal_year_from_date(date));
+            obs = gnss_swing_observations(run);
+            an = run.swing.swing;
+            an.warnings = run.swing.warnings;
+            an.warnings.insert(an.warnings.begin(), run.variation.warnings.begin(), run.variation.warnings.end());
+            gnss_note = gnss_swing_note(run);
+        } else {
+            for (const char* only : {"--variation", "--m-variation", "--data-dir", "--reference", "--cog-sd", "--sog-sd",
+                                     "--speed-sd", "--compass-sd"})
+                if (rec->count(only) > 0) throw InputError("only with --gnss (a GNSS swing's legs)", only);
+            const std::string text = read_input(o->input);
+            std::istringstream in(text);
+            obs = read_swing_csv(in, display_name(o->input));
+            try {
+                an = analyze_swing(obs);
+            } catch (const InputError& e) {
+                throw e.with_context(display_name(o->input), 0, "");
+            }
         }
         std::vector<CorrectorState> correctors;
         if (!o->correctors_file.empty())
@@ -257,7 +293,7 @@ Runner add_swing(CLI::App& app) {
         a.place = o->place, a.adjuster = o->adjuster, a.latitude = o->lat, a.longitude = o->lon;
         a.H_nT = o->h_nt, a.Z_nT = o->z_nt;
         a.correctors_text = o->correctors_text;
-        a.note = o->note;
+        a.note = gnss_note.empty() ? o->note : o->note.empty() ? gnss_note : o->note + "\n" + gnss_note;
         a.source = display_name(o->input);
         Record r(record_path(o->db), Record::Mode::read_write);
         Record::Transaction tx(r);

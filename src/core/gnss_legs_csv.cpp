@@ -130,4 +130,59 @@ std::vector<GnssLeg> read_gnss_legs_csv(std::istream& in, const std::string& sou
     return out;
 }
 
+namespace {
+
+/// `v` to `decimals` places, "0.00"-style, never "-0.00".
+std::string fixed_places(double v, int decimals) {
+    std::string t = fmt::format("{:.{}f}", v, decimals);
+    if (t.front() == '-' && t.find_first_not_of("-0.") == std::string::npos) t.erase(0, 1);
+    return t;
+}
+
+}  // namespace
+
+void write_gnss_legs_csv(std::ostream& out, std::span<const GnssLeg> legs) {
+    bool any_variation = false, any_note = false;
+    for (const GnssLeg& l : legs) any_variation |= l.variation_deg.has_value(), any_note |= !l.note.empty();
+    std::string text = "compass_course,cog,sog,n,cog_sd,sog_sd";
+    if (any_variation) text += ",variation";
+    if (any_note) text += ",note";
+    text += "\n";
+    for (std::size_t i = 0; i < legs.size(); ++i) {
+        const GnssLeg& l = legs[i];
+        const std::string where = fmt::format("leg {}", i + 1);
+        auto refuse = [&](const char* field, const std::string& why) { throw InputError(why, where, 0, field); };
+        if (!(std::isfinite(l.compass_course_deg) && l.compass_course_deg >= 0.0 && l.compass_course_deg < 360.0))
+            refuse("compass_course", "the compass course must lie in [0, 360)");
+        if (!(std::isfinite(l.cog_deg) && l.cog_deg >= 0.0 && l.cog_deg < 360.0))
+            refuse("cog", "the course over ground must lie in [0, 360)");
+        std::string sog = fixed_places(l.sog_kn, 3);
+        if (!(std::isfinite(l.sog_kn) && l.sog_kn > 0.0 && l.sog_kn <= 60.0) || sog == "0.000")
+            refuse("sog", "the speed over ground must be at least 0.001 and at most 60 kn");
+        if (l.n < 1 || l.n > 1000000) refuse("n", "the number of samples must be a whole number from 1 to 1000000");
+        auto sd = [&](const std::optional<double>& v, double most, const char* field) -> std::string {
+            if (!v) return {};
+            if (!(std::isfinite(*v) && *v > 0.0 && *v <= most))
+                refuse(field, fmt::format("the standard deviation must be positive and at most {:g}", most));
+            return fixed_places(std::max(*v, 0.001), 3);
+        };
+        std::string cog = fixed_places(l.cog_deg, 2);
+        if (cog == "360.00") cog = "0.00";
+        text += exact_decimal(l.compass_course_deg) + "," + cog + "," + sog + "," + std::to_string(l.n) + "," +
+                sd(l.cog_sd_deg, 90.0, "cog_sd") + "," + sd(l.sog_sd_kn, 10.0, "sog_sd");
+        if (any_variation) {
+            if (l.variation_deg && !(std::isfinite(*l.variation_deg) && std::fabs(*l.variation_deg) <= 180.0))
+                refuse("variation", "the variation must be a finite angle of at most 180°");
+            text += "," + (l.variation_deg ? exact_decimal(*l.variation_deg) : std::string());
+        }
+        if (any_note) text += "," + detail::csv_field(l.note);
+        const std::size_t line_start = text.rfind('\n', text.size() - 1);
+        if (text.size() - (line_start + 1) > gnss_legs_csv_max_line)
+            refuse("note", fmt::format("the line would be longer than {} bytes: the file could not be read back",
+                                       gnss_legs_csv_max_line));
+        text += "\n";
+    }
+    out << text;
+}
+
 }  // namespace binnacle

@@ -22,6 +22,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <istream>
+#include <ostream>
 #include <optional>
 #include <span>
 #include <string>
@@ -134,6 +135,14 @@ inline constexpr std::size_t gnss_legs_csv_max_rows = 10000;
 /// 45°30'), the variation as 3.5E or -3.5. `source` names the input in messages. Throws InputError naming
 /// the line, the column and the reason.
 std::vector<GnssLeg> read_gnss_legs_csv(std::istream& in, const std::string& source);
+
+/// Writes legs as the CSV read_gnss_legs_csv reads back: the header `compass_course,cog,sog,n,cog_sd,sog_sd`,
+/// then `variation` and `note` when some leg has one; the compass course exactly (exact_decimal), COG to
+/// 0.01°, SOG and the standard deviations to 0.001 kn or ° (a standard deviation never below 0.001, a COG
+/// of 359.995 or more written 0.00), an absent standard deviation or variation as an empty field. Throws
+/// InputError (nothing written) for a leg the reader would refuse: a value out of its range or a line
+/// longer than gnss_legs_csv_max_line.
+void write_gnss_legs_csv(std::ostream& out, std::span<const GnssLeg> legs);
 
 /// The velocity-circle swing. Needs at least 5 legs on distinct compass courses around the circle (A…E):
 /// throws InputError naming the reason for fewer, for legs all within one half circle, for a SOG ≤ 0, or

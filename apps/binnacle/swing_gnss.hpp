@@ -1,0 +1,54 @@
+// The GNSS swing on the command line: `binnacle swing gnss` and `binnacle swing record --gnss` share its
+// options and its one use case (the legs file read, the variation resolved, gnss_swing called).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "binnacle/core/geo_position.hpp"
+#include "binnacle/core/gnss_swing.hpp"
+#include "binnacle/sea/observation.hpp"
+#include "cli_common.hpp"
+
+namespace binnacle::cli {
+
+/// The options of a GNSS swing, as given.
+struct GnssSwingInputs {
+    std::string variation, reference, data_dir;
+    double m_variation = -1;  // < 0: not given
+    GnssSwingOptions fit;     // cog_sd_deg, sog_sd_kn, speed_sd_kn, compass_sd_deg as the options set them
+};
+
+/// Adds --variation, --m-variation, --data-dir, --reference, --cog-sd, --sog-sd, --speed-sd, --compass-sd to
+/// `cmd`. `variation_required`: --variation is required (swing gnss); else the command checks (swing record).
+/// Returns the --variation option.
+CLI::Option* add_gnss_swing_options(CLI::App* cmd, GnssSwingInputs& in, bool variation_required);
+
+/// "045,3.5E[,0.3]": the compass course, the deviation observed there, its standard error (default 0.3°).
+/// Throws InputError naming `option` and the field.
+GnssReference parse_gnss_reference(const std::string& text, const std::string& option);
+
+/// What one GNSS swing gives the commands.
+struct GnssSwingRun {
+    std::string input;                 ///< display name of the legs file
+    std::vector<GnssLeg> legs;         ///< as read
+    ObservationVariation variation;    ///< resolved
+    GnssSwingOptions options;          ///< as fitted
+    GnssSwing swing;
+};
+
+/// Reads the legs file `input` ("-" for stdin), resolves the variation (WMM at `where` and `decimal_year`),
+/// fits the swing. Errors name the file, its line and column, or the option.
+GnssSwingRun run_gnss_swing(const std::string& input, const GnssSwingInputs& in,
+                            const std::optional<GeoPosition>& where, double decimal_year);
+
+/// The swing's legs as the record's observations (δ of each leg, the source "GNSS velocity circle", the
+/// leg's COG, SOG and m in the note) and the adjustment's note on the current and the speed.
+std::vector<Observation> gnss_swing_observations(const GnssSwingRun& run);
+std::string gnss_swing_note(const GnssSwingRun& run);
+
+/// `binnacle swing gnss`, a subcommand of `swing`.
+Runner add_swing_gnss(CLI::App* swing);
+
+}  // namespace binnacle::cli
