@@ -270,7 +270,7 @@ Runner add_swing(CLI::App& app) {
             an.warnings.insert(an.warnings.begin(), run.variation.warnings.begin(), run.variation.warnings.end());
             gnss_note = gnss_swing_note(run);
         } else {
-            for (const char* only : {"--variation", "--m-variation", "--data-dir", "--reference", "--cog-sd", "--sog-sd",
+            for (const char* only : {"--variation", "--data-dir", "--reference", "--cog-sd", "--sog-sd",
                                      "--speed-sd", "--compass-sd"})
                 if (rec->count(only) > 0) throw InputError("only with --gnss (a GNSS swing's legs)", only);
             const std::string text = read_input(o->input);

@@ -21,10 +21,6 @@ CLI::Option* add_gnss_swing_options(CLI::App* cmd, GnssSwingInputs& in, bool var
         std::string("variation for the legs without a variation column: 4.5E, 2W, -2, or WMM (WMM2025 at --lat/--lon "
                     "on --date)") + (variation_required ? "" : "; with --gnss"));
     if (variation_required) v->required();
-    cmd->add_option("--m-variation", in.m_variation,
-                    "standard error of the variation, degrees, reported with it (default: WMM's own figure for WMM, "
-                    "else 0)")
-        ->check(finite_range(0.0, 10.0));
     cmd->add_option("--data-dir", in.data_dir, "with --variation WMM: the directory of the WMM files (default: see "
                                                "binnacle field --help)")->check(names_file());
     cmd->add_option("--reference", in.reference,
@@ -49,6 +45,13 @@ CLI::Option* add_gnss_swing_options(CLI::App* cmd, GnssSwingInputs& in, bool var
                                 d.compass_sd_deg))
         ->check(finite_range(1e-6, 30.0));
     return v;
+}
+
+void add_m_variation_option(CLI::App* cmd, GnssSwingInputs& in) {
+    cmd->add_option("--m-variation", in.m_variation,
+                    "standard error of the variation, degrees, reported with it (default: WMM's own figure for WMM, "
+                    "else 0)")
+        ->check(finite_range(0.0, 10.0));
 }
 
 GnssReference parse_gnss_reference(const std::string& text, const std::string& option) {
@@ -172,6 +175,7 @@ Runner add_swing_gnss(CLI::App* swing) {
                     "line (docs/gnss-swing.md); - for stdin")
         ->required();
     add_gnss_swing_options(cmd, o->in, true);
+    add_m_variation_option(cmd, o->in);
     cmd->add_option("--lat", o->lat, "latitude of the swing (for --variation WMM): 54.5, 54°30'N");
     cmd->add_option("--lon", o->lon, "longitude of the swing (for --variation WMM): 18.7, 18°42'E");
     cmd->add_option("--date", o->date, "date for --variation WMM: YYYY-MM-DD or decimal year (default today)");

@@ -20,10 +20,12 @@ struct GnssSwingInputs {
     GnssSwingOptions fit;     // cog_sd_deg, sog_sd_kn, speed_sd_kn, compass_sd_deg as the options set them
 };
 
-/// Adds --variation, --m-variation, --data-dir, --reference, --cog-sd, --sog-sd, --speed-sd, --compass-sd to
+/// Adds --variation, --data-dir, --reference, --cog-sd, --sog-sd, --speed-sd, --compass-sd to
 /// `cmd`. `variation_required`: --variation is required (swing gnss); else the command checks (swing record).
 /// Returns the --variation option.
 CLI::Option* add_gnss_swing_options(CLI::App* cmd, GnssSwingInputs& in, bool variation_required);
+/// --m-variation (swing gnss: the variation's standard error, reported in the JSON).
+void add_m_variation_option(CLI::App* cmd, GnssSwingInputs& in);
 
 /// "045,3.5E[,0.3]": the compass course, the deviation observed there, its standard error (default 0.3°).
 /// Throws InputError naming `option` and the field.
