@@ -186,7 +186,53 @@ std::vector<DefaultCheck> checks() {
     const std::vector<std::string> card = plus({"card", "--vessel", "9074729"}, db);
     const std::vector<std::string> card_svg = plus(card, {"--format", "svg", "--date", "2027-12-01"});
     const std::vector<std::string> study{"study", "single-course"};
-    return {
+    const std::vector<std::string> sim_gnss{"simulate", "gnss", "--current", "70,0.8"};
+    const std::vector<std::string> gnss{"swing", "gnss", "legs.csv", "--variation", "4.5E"};
+    const std::vector<std::string> gnss_wmm{"swing", "gnss", "legs.csv", "--variation", "WMM", "--lat", "54.5", "--lon", "18.7"};
+    const std::vector<std::string> gnss_rec = plus({"swing", "record", "legs.csv", "--gnss", "--vessel", "9074729", "--date",
+                                                    "2026-05-02", "--json"}, db);
+    const std::vector<std::string> gnss_rec_v = plus(gnss_rec, {"--variation", "4.5E"});
+    auto reference = [&](const std::string& command, const std::vector<std::string>& base) {
+        DefaultCheck c;
+        c.command = command, c.option = "--reference", c.base = plus(base, {"--reference", "045,1.2E"});
+        return std::move(c).instead_of(plus(base, {"--reference", "045,1.2E,0.3"}), plus(base, {"--reference", "045,1.2E,0.6"}))
+            .says("default 0.3");
+    };
+    const std::vector<DefaultCheck> gnss_checks = {
+        val("simulate gnss", "--ship", sim_gnss, "ship.json").says("the ship of examples/ship.json"),
+        val("simulate gnss", "--H", sim_gnss, "17500", "18000").says("else 17500"),
+        val("simulate gnss", "--Z", sim_gnss, "46000", "40000").says("else 46000"),
+        num("simulate gnss", "--speed", sim_gnss, "8"),
+        val("simulate gnss", "--current", {"simulate", "gnss"}, "0,0", "70,0.8"),
+        num("simulate gnss", "--variation", sim_gnss, "2W"),
+        val("simulate gnss", "--courses", sim_gnss, "0,45,90,135,180,225,270,315", "0,90,180,270,30"),
+        num("simulate gnss", "--samples", sim_gnss, "60"),
+        num("simulate gnss", "--noise", sim_gnss, "0.2"),
+        num("simulate gnss", "--yaw", sim_gnss, "4"),
+        num("simulate gnss", "--yaw-period", sim_gnss, "10"),
+        num("simulate gnss", "--speed-sd", sim_gnss, "0.1"),
+        num("simulate gnss", "--compass-sd", sim_gnss, "0.5"),
+        num("simulate gnss", "--seed", sim_gnss, "2"),
+        num("swing gnss", "--cog-sd", gnss, "1"),
+        num("swing gnss", "--sog-sd", gnss, "0.1"),
+        num("swing gnss", "--speed-sd", gnss, "0.1"),
+        num("swing gnss", "--compass-sd", gnss, "0.6"),
+        num("swing gnss", "--decimals", gnss, "3"),
+        num("swing gnss", "--step", gnss, "10"),
+        num("swing gnss", "--seed", plus(gnss, {"--monte-carlo", "20"}), "2"),
+        val("swing gnss", "--m-variation", plus(gnss, {"--json"}), "0", "0.5").says("else 0"),
+        val("swing gnss", "--date", gnss_wmm, now, "2029-06-01").says("today"),
+        val("swing gnss", "--data-dir", plus(gnss_wmm, {"--date", "2026-05-01"}), wmm).says("see binnacle field --help").reads_binnacle_data(),
+        reference("swing gnss", gnss),
+        num("swing record", "--cog-sd", gnss_rec_v, "1").in("compasses.db"),
+        num("swing record", "--sog-sd", gnss_rec_v, "0.1").in("compasses.db"),
+        num("swing record", "--speed-sd", gnss_rec_v, "0.1").in("compasses.db"),
+        num("swing record", "--compass-sd", gnss_rec_v, "0.6").in("compasses.db"),
+        val("swing record", "--data-dir", plus(gnss_rec, {"--variation", "WMM", "--lat", "54.5", "--lon", "18.7"}), wmm)
+            .says("see binnacle field --help").reads_binnacle_data().in("compasses.db"),
+        reference("swing record", gnss_rec_v).in("compasses.db"),
+    };
+    std::vector<DefaultCheck> all = {
         num("table", "--step", table, "10"),
         val("table", "--by", table, "compass", "magnetic"),
         num("table", "--limit", table, "1"),
@@ -371,6 +417,8 @@ std::vector<DefaultCheck> checks() {
         val("card", "--step", card_svg, "15", "10").says("15 (default").in("record.db"),
         val("card", "--date", plus(card, {"--format", "svg"}), now, "2027-12-01").says("today").in("record.db"),
     };
+    all.insert(all.end(), gnss_checks.begin(), gnss_checks.end());
+    return all;
 }
 
 std::vector<Exempt> exempt() {
@@ -423,6 +471,9 @@ protected:
         ::unsetenv("BINNACLE_DB");
         write_file("swing.csv", slurp(examples_dir() / "swing.csv"));
         write_file("ship.json", slurp(examples_dir() / "ship.json"));
+        // A GNSS swing's legs without cog_sd and sog_sd, so that the default errors are used.
+        write_file("legs.csv", "compass_course,cog,sog\n0,10.49,6.354\n45,52.94,6.751\n90,92.27,6.731\n135,133.25,6.312\n"
+                               "180,179.37,5.687\n225,228.51,5.243\n270,276.67,5.287\n315,324.25,5.731\n");
         write_file("correctors.json", slurp(examples_dir() / "correctors.json"));
         write_file("geometry.json", slurp(examples_dir() / "binnacle_geometry.json"));
         // A Poisson ship without H and Z of its own, so that --H and --Z take their defaults.
