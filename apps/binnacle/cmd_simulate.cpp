@@ -272,10 +272,10 @@ void add_simulate_gnss(CLI::App* parent, const std::shared_ptr<GnssSimOptions>& 
     cmd->add_option("--ship", o->ship,
                     "ship JSON as for binnacle simulate (default: the ship of examples/ship.json); - for stdin")
         ->check(names_file());
-    cmd->add_option("--H", o->H, "Earth's horizontal intensity, nT (default the ship file's, else 17500)")
+    cmd->add_option("--H", o->H, "Earth's horizontal intensity, nT (default: the one --ship gives, else 17500)")
         ->check(finite_positive())
         ->each([o](const std::string&) { o->H_given = true; });
-    cmd->add_option("--Z", o->Z, "Earth's vertical intensity, nT, positive down (default the ship file's, else 46000)")
+    cmd->add_option("--Z", o->Z, "Earth's vertical intensity, nT, positive down (default: the one --ship gives, else 46000)")
         ->each([o](const std::string&) { o->Z_given = true; });
     cmd->add_option("--speed", s.speed_kn, "speed through the water, knots (default 6)")->check(finite_range(0.5, 40.0));
     cmd->add_option("--current", o->current,
