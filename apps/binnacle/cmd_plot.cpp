@@ -231,7 +231,7 @@ Runner add_plot(CLI::App& app) {
              "  binnacle plot napier --coefficients 0.29,1.02,-1.13,1.28,0.35 -o napier.svg\n"
              "  binnacle plot accuracy --vessel 9074729 --course 045 -o accuracy.svg\n"
              "  binnacle plot history --vessel 9074729 -o history.svg\n"
-             "  binnacle plot gnss examples/gnss-legs.csv --variation 4.5E -o circle.svg\n"
+             "  binnacle plot gnss examples/gnss_legs.csv --variation 4.5E -o circle.svg\n"
              "  cat swing.csv | binnacle plot curve --swing -                        # the swing from standard input\n");
 
     auto oc = std::make_shared<PlotOptions>();
@@ -302,7 +302,7 @@ Runner add_plot(CLI::App& app) {
     gnss->add_option("-o,--output", og->output, "write the SVG to this file (atomically) instead of standard output")
         ->check(names_file());
     describe(*gnss,
-             "  binnacle plot gnss examples/gnss-legs.csv --variation 4.5E -o circle.svg\n"
+             "  binnacle plot gnss examples/gnss_legs.csv --variation 4.5E -o circle.svg\n"
              "  binnacle plot gnss legs.csv --variation 3W --reference 090,1.5E,0.3 --exaggeration 20 -o circle.svg\n"
              "  cat legs.csv | binnacle plot gnss - --variation -2.5 > circle.svg\n");
 

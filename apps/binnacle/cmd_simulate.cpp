@@ -289,9 +289,9 @@ void add_simulate_gnss(CLI::App* parent, const std::shared_ptr<GnssSimOptions>& 
     cmd->add_option("--yaw", s.yaw_amplitude_deg, "the helmsman's sinusoidal yaw about the course, degrees (default 2)")
         ->check(finite_range(0.0, 30.0));
     cmd->add_option("--yaw-period", s.yaw_period_s, "its period, seconds (default 20)")->check(finite_range(1.0, 3600.0));
-    cmd->add_option("--speed-sd", s.speed_sd_kn, "each leg's own offset of the speed through the water, knots sd (default 0)")
+    cmd->add_option("--speed-sd", s.speed_sd_kn, "each leg's own offset of the speed through the water, knots sd (default 0.05, what swing gnss assumes)")
         ->check(finite_range(0.0, 5.0));
-    cmd->add_option("--compass-sd", s.compass_sd_deg, "each leg's error of the compass course as steered, degrees sd (default 0)")
+    cmd->add_option("--compass-sd", s.compass_sd_deg, "each leg's error of the compass course as steered, degrees sd (default 0.3, what swing gnss assumes)")
         ->check(finite_range(0.0, 10.0));
     cmd->add_option("--speed-harmonic", o->speed_harmonic,
                     "KN,TOWARD: the speed through the water KN knots faster heading TOWARD (wind, sea), slower opposite");

@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 
 #include "binnacle/core/angle.hpp"
+#include "binnacle/core/calendar.hpp"
+#include "binnacle/sea/sun.hpp"
 #include "binnacle/core/text.hpp"
 #include "commands.hpp"
 #include "gnss_swing_report.hpp"
@@ -54,65 +56,69 @@ void add_m_variation_option(CLI::App* cmd, GnssSwingInputs& in) {
         ->check(finite_range(0.0, 10.0));
 }
 
-GnssReference parse_gnss_reference(const std::string& text, const std::string& option) {
-    std::vector<std::string> parts;
-    std::size_t start = 0;
-    for (;;) {
-        const std::size_t comma = text.find(',', start);
-        parts.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-        if (comma == std::string::npos) break;
-        start = comma + 1;
-    }
-    if (parts.size() < 2 || parts.size() > 3)
-        throw InputError(fmt::format("{} is not KK,DEVIATION[,SD] (e.g. 045,3.5E,0.3)", quote_input(text)), option);
-    GnssReference r;
-    auto field = [&](const char* name, auto&& f) {
-        try {
-            f();
-        } catch (const InputError& e) {
-            throw InputError(e.reason(), option, 0, name);
-        }
-    };
-    field("compass course", [&] { r.compass_course_deg = Course::parse(parts[0]).degrees(); });
-    field("deviation", [&] {
-        r.deviation_deg = Correction::parse(parts[1]).degrees();
-        if (std::fabs(r.deviation_deg) > 90.0) throw InputError("a deviation of more than 90° is not a compass's");
-    });
-    if (parts.size() == 3)
-        field("sd", [&] {
-            std::size_t used = 0;
-            double v = 0;
-            try {
-                v = std::stod(parts[2], &used);
-            } catch (const std::exception&) {
-                used = 0;
-            }
-            if (used != parts[2].size() || parts[2].empty() || !std::isfinite(v) || !(v > 0.0) || v > 30.0)
-                throw InputError(fmt::format("{} is not a standard error in degrees (more than 0, at most 30)",
-                                             quote_input(parts[2])));
-            r.sd_deg = v;
-        });
-    return r;
-}
-
 GnssSwingRun run_gnss_swing(const std::string& input, const GnssSwingInputs& in,
-                            const std::optional<GeoPosition>& where, double decimal_year) {
+                            const std::optional<GeoPosition>& where, std::optional<double> decimal_year,
+                            const std::string& time_text) {
     GnssSwingRun run;
-    run.input = display_name(input);
+    if (!in.log.empty()) {
+        run.log = find_gnss_legs(in.log, in.log_options);
+        run.input = display_name(in.log);
+        run.legs = run.log->legs;
+        // The log's own time and place: its last leg's end, its legs' mean position.
+        if (!run.log->spans.empty() && run.log->spans.back().end_s > 86400.0 * 365) run.unix_time_s = run.log->spans.back().end_s;
+        double lat = 0, lon = 0;
+        int n = 0;
+        for (const GnssLogLegSpan& sp : run.log->spans)
+            if (sp.latitude_deg && sp.longitude_deg) lat += *sp.latitude_deg, lon += *sp.longitude_deg, ++n;
+        if (n > 0) run.position = GeoPosition{lat / n, lon / n};
+    } else {
+        run.input = display_name(input);
+        const std::string text = read_input(input, 16u << 20);
+        std::istringstream s(text);
+        run.legs = read_gnss_legs_csv(s, run.input);
+    }
+    if (!time_text.empty())
+        run.unix_time_s = with_option("--time", [&] { return unix_seconds(parse_utc_time(time_text)); });
+    if (where) run.position = where;
+    if (!decimal_year && run.unix_time_s)
+        decimal_year = calendar::decimal_year(static_cast<std::int64_t>(*run.unix_time_s * 1000.0));
     const std::optional<double> m = in.m_variation >= 0 ? std::optional<double>(in.m_variation) : std::nullopt;
-    run.variation = resolve_variation(in.variation, m, where, decimal_year, in.data_dir);
+    run.variation = resolve_variation(in.variation, m, run.position, decimal_year.value_or(decimal_year_option("")),
+                                      in.data_dir);
     run.options = in.fit;
     run.options.variation_deg = run.variation.deg;
     if (!in.reference.empty()) run.options.reference = parse_gnss_reference(in.reference, "--reference");
-    const std::string text = read_input(input, 16u << 20);
-    std::istringstream s(text);
-    run.legs = read_gnss_legs_csv(s, run.input);
     try {
         run.swing = gnss_swing(run.legs, run.options);
     } catch (const InputError& e) {
         throw e.with_context(run.input, 0, "");
     }
     return run;
+}
+
+void add_gnss_log_options(CLI::App* cmd, GnssSwingInputs& in, CLI::Option* legs) {
+    const GnssLogOptions d;
+    CLI::Option* log = cmd->add_option("--log", in.log,
+                                       "find the legs in this NMEA 0183 log (plain or gzip; - for stdin) of a ship "
+                                       "without a gyro: compass HDG (or HDM with --hdm-uncorrected) and GNSS RMC or VTG "
+                                       "(docs/gnss-swing.md, Legs from a log), instead of a legs file")
+                           ->check(names_file());
+    if (legs) log->excludes(legs);
+    cmd->add_option("--heading-tolerance", in.log_options.heading_tolerance_deg,
+                    fmt::format("with --log: every compass heading of a leg within this of the leg's mean, degrees "
+                                "(default {:g})",
+                                d.heading_tolerance_deg))
+        ->check(finite_range(0.1, 45.0));
+    cmd->add_option("--min-leg", in.log_options.min_duration_s,
+                    fmt::format("with --log: a leg's least duration, seconds (default {:g})", d.min_duration_s))
+        ->check(finite_range(1.0, 86400.0));
+    cmd->add_option("--settle", in.log_options.settle_s,
+                    fmt::format("with --log: seconds dropped after each turn (default {:g})", d.settle_s))
+        ->check(finite_range(0.0, 3600.0));
+    cmd->add_flag("--hdm-uncorrected", in.log_options.hdm_is_uncorrected,
+                  "with --log: take HDM as the compass heading when the log has no HDG (a fluxgate's raw heading)");
+    cmd->add_option("--compass-talker", in.log_options.compass_talker,
+                    "with --log: only this talker's HDG/HDM, e.g. HC (default: the one with the most headings)");
 }
 
 std::vector<Observation> gnss_swing_observations(const GnssSwingRun& run) {
@@ -159,7 +165,7 @@ std::string gnss_swing_note(const GnssSwingRun& run) {
 
 Runner add_swing_gnss(CLI::App* swing) {
     struct O {
-        std::string input, lat, lon, date, output;
+        std::string input, lat, lon, date, output, time, legs_out;
         GnssSwingInputs in;
         int monte_carlo = 0;
         std::uint64_t seed = 1;
@@ -170,11 +176,18 @@ Runner add_swing_gnss(CLI::App* swing) {
     auto o = std::make_shared<O>();
     CLI::App* cmd = swing->add_subcommand(
         "gnss", "the swing without a gyro: deviation, current and speed from the GNSS velocity circle of the legs");
-    cmd->add_option("LEGS", o->input,
-                    "legs CSV: header compass_course,cog,sog [,n,cog_sd,sog_sd,variation,note], one steady leg a "
-                    "line (docs/gnss-swing.md); - for stdin")
-        ->required();
+    CLI::Option* legs = cmd->add_option("LEGS", o->input,
+                                        "legs CSV: header compass_course,cog,sog [,n,cog_sd,sog_sd,variation,note], one "
+                                        "steady leg a line (docs/gnss-swing.md); - for stdin; or --log")
+                            ->check(names_file());
     add_gnss_swing_options(cmd, o->in, true);
+    add_gnss_log_options(cmd, o->in, legs);
+    cmd->add_option("--time", o->time,
+                    "when the swing was, ISO 8601 UTC, e.g. 2026-12-22T09:30:00Z (default: the log's last leg, else "
+                    "none): written in the JSON, for observe cog --current-from to check the fit's age");
+    cmd->add_option("--legs-out", o->legs_out,
+                    "also write the legs (as read, or as found in --log) as a legs CSV to this file")
+        ->check(names_file());
     add_m_variation_option(cmd, o->in);
     cmd->add_option("--lat", o->lat, "latitude of the swing (for --variation WMM): 54.5, 54°30'N");
     cmd->add_option("--lon", o->lon, "longitude of the swing (for --variation WMM): 18.7, 18°42'E");
@@ -196,19 +209,31 @@ Runner add_swing_gnss(CLI::App* swing) {
              "  binnacle swing gnss examples/gnss_legs.csv --variation 4.5E --reference 045,3.5E,0.3 --json\n"
              "  binnacle swing gnss legs.csv --variation WMM --lat 54.5 --lon 18.7 --date 2026-05-01 --monte-carlo 500\n"
              "  binnacle simulate gnss --current 70,0.8 --speed 6 --variation 4.5E | binnacle swing gnss - --variation 4.5E\n"
+             "  binnacle swing gnss --log swing.nmea --variation WMM --legs-out legs.csv --json > circle.json\n"
              "Each leg: the means of one steady run at constant revolutions on one compass course (COG, SOG from the\n"
              "GNSS; n the samples' count, cog_sd and sog_sd their standard deviations). The legs' ground velocities\n"
              "lie on a circle of radius the speed through the water round the current: 5 legs at least, 8 for A..E\n"
              "with residuals, spread round the compass. Keep it in the record: binnacle swing record LEGS --gnss.\n");
     return [o, cmd]() {
         if (o->monte_carlo == 0 && cmd->count("--seed") > 0) throw InputError("only with --monte-carlo", "--seed");
-        const GnssSwingRun run = run_gnss_swing(o->input, o->in, optional_position(o->lat, o->lon),
-                                                decimal_year_option(o->date));
+        if (o->input.empty() == o->in.log.empty())
+            throw InputError("give the legs file LEGS or --log FILE.nmea (one of them)", "swing gnss");
+        const GnssSwingRun run =
+            run_gnss_swing(o->input, o->in, optional_position(o->lat, o->lon),
+                           o->date.empty() ? std::nullopt : std::optional<double>(decimal_year_option(o->date)), o->time);
+        if (!o->legs_out.empty()) {
+            std::ostringstream csv;
+            write_gnss_legs_csv(csv, run.legs);
+            write_output(o->legs_out, csv.str());
+        }
         GnssSwingReport report;
         report.input = run.input;
         report.variation = run.variation;
         report.legs = run.legs;
         report.options = run.options;
+        report.unix_time_s = run.unix_time_s;
+        report.position = run.position;
+        if (run.log) report.log = &*run.log;
         report.decimals = o->decimals;
         report.step_deg = o->step;
         if (o->monte_carlo > 0) {

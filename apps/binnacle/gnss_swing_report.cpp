@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "binnacle/core/angle.hpp"
+#include "binnacle/core/calendar.hpp"
 #include "binnacle/core/table.hpp"
 #include "binnacle/core/text.hpp"
 #include "binnacle/version.hpp"
@@ -34,6 +35,10 @@ json gnss_swing_json(const GnssSwing& g, const GnssSwingReport& r) {
     j["software"] = {{"name", "binnacle"}, {"version", version_string}};
     j["input"] = r.input;
     j["method"] = "gnss-velocity-circle";
+    // When and where: what observe cog --current-from checks the fit's age and distance by.
+    j["time"] = r.unix_time_s ? json(calendar::format_iso_timestamp_ms(static_cast<std::int64_t>(std::llround(*r.unix_time_s * 1000.0))))
+                              : json(nullptr);
+    j["position"] = r.position ? json{{"lat", r.position->lat_deg}, {"lon", r.position->lon_deg}} : json(nullptr);
     j["coefficients"] = to_json(to_degrees(g.swing.coefficients));
     j["std_errors"] = g.swing.std_errors ? to_json(to_degrees(*g.swing.std_errors)) : json(nullptr);
     const Coefficients& c = g.swing.coefficients;
@@ -108,6 +113,25 @@ json gnss_swing_json(const GnssSwing& g, const GnssSwingReport& r) {
     std::vector<std::string> warnings = r.variation.warnings;
     warnings.insert(warnings.end(), g.warnings.begin(), g.warnings.end());
     j["warnings"] = warnings;
+    if (r.log) {
+        const GnssLogSummary& m = r.log->summary;
+        json spans = json::array();
+        for (const GnssLogLegSpan& sp : r.log->spans)
+            spans.push_back({{"first_line", sp.first_line}, {"last_line", sp.last_line},
+                             {"duration_s", sp.end_s - sp.start_s}, {"compass_samples", sp.compass_samples},
+                             {"heading_sd", sp.heading_sd_deg}});
+        json rejected = json::array();
+        for (const GnssLogRejection& x : m.rejected)
+            rejected.push_back({{"reason", to_string(x.reason)}, {"first_line", x.first_line},
+                                {"last_line", x.last_line}, {"compass_course", x.compass_course_deg}});
+        j["log"] = {{"lines", m.lines},
+                    {"compass_source", m.compass_source},
+                    {"gnss_source", m.gnss_source},
+                    {"gyro_present", m.gyro_present},
+                    {"stretches", m.stretches},
+                    {"legs", spans},
+                    {"rejected", rejected}};
+    }
     return j;
 }
 
@@ -116,8 +140,19 @@ std::string gnss_swing_text(const GnssSwing& g, const GnssSwingReport& r) {
     std::string s;
     s += fmt::format("GNSS swing of {}: {} legs; the current and the speed through the water from the velocity circle\n",
                      r.input, g.legs.size());
-    s += fmt::format("Variation {} ({})\n\n", format_correction(Correction::from_degrees(r.variation.deg), d),
+    s += fmt::format("Variation {} ({})\n", format_correction(Correction::from_degrees(r.variation.deg), d),
                      r.variation.how);
+    if (r.log) {
+        const GnssLogSummary& m = r.log->summary;
+        s += fmt::format("Legs found in the log: {} of {} steady stretches of {} with {}{} ({} rejected: {} too short, "
+                         "{} too slow, {} without GNSS)\n",
+                         r.log->legs.size(), m.stretches, m.compass_source, m.gnss_source,
+                         m.gyro_present ? fmt::format("; the log has a gyro ({}), not used", m.gyro_source) : "",
+                         m.rejected.size(), m.rejected_count(GnssLogRejection::Reason::too_short),
+                         m.rejected_count(GnssLogRejection::Reason::slow),
+                         m.rejected_count(GnssLogRejection::Reason::no_gnss));
+    }
+    s += "\n";
     const GnssCurrent& cur = g.current;
     s += fmt::format("Current: set {}{} true (towards), drift {}{} kn (east {} kn, north {} kn)\n",
                      format_course(Course::from_degrees(cur.set_deg), d), pm(cur.set_sd_deg, d, "\u00b0"),

@@ -10,7 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "binnacle/core/geo_position.hpp"
 #include "binnacle/core/gnss_swing.hpp"
+#include "binnacle/monitor/gnss_log.hpp"
 #include "binnacle/sea/observation.hpp"
 
 namespace binnacle::cli {
@@ -23,6 +25,9 @@ struct GnssSwingReport {
     GnssSwingOptions options;              ///< what the swing was fitted with
     std::optional<GnssSwingMonteCarlo> monte_carlo;
     std::uint64_t monte_carlo_seed = 1;
+    std::optional<double> unix_time_s;     ///< when the swing was (JSON "time")
+    std::optional<GeoPosition> position;   ///< where (JSON "position")
+    const GnssLogLegs* log = nullptr;      ///< with --log: what the finder found (JSON "log", text)
     int decimals = 2;                      ///< of the text's numbers
     double step_deg = 15;                  ///< of the deviation table
 };

@@ -2,6 +2,7 @@
 // simulated GNSS swing (a Poisson ship in a known current), the text report, hostile legs files, and the
 // record keeping the swing.
 #include <cmath>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -97,7 +98,10 @@ TEST_F(Gnss, TextReportShowsCurrentSpeedCoefficientsLegsAndTable) {
     ASSERT_EQ(sim.exit_code, 0) << sim.describe();
     const RunResult r = bn({"swing", "gnss", "-", "--variation", "4.5E", "--decimals", "3"}, sim.out);
     ASSERT_EQ(r.exit_code, 0) << r.describe();
-    for (const char* s : {"Current: set ", "Speed through the water 5.996 \u00b1 ", "std. error", "Legs (", "drift",
+    // --decimals 3: the speed printed to three decimals (the simulated 6 kn, within its error).
+    const std::regex speed("Speed through the water (5\\.9[5-9][0-9]|6\\.0[0-4][0-9]) \u00b1 0\\.[0-9]{3} kn");
+    EXPECT_TRUE(std::regex_search(r.out, speed)) << r.out;
+    for (const char* s : {"Current: set ", "std. error", "Legs (", "drift",
                           "Deviation table (every 15", "Largest deviation"})
         EXPECT_NE(r.out.find(s), std::string::npos) << s << "\n" << r.out;
     EXPECT_NE(r.out.find("Variation 4.500°E (given)"), std::string::npos) << r.out;

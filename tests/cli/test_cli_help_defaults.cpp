@@ -183,7 +183,7 @@ std::vector<DefaultCheck> checks() {
     const std::vector<std::string> p_curve{"plot", "curve", "--swing", "swing.csv"};
     const std::vector<std::string> p_napier{"plot", "napier", "--swing", "swing.csv"};
     const std::vector<std::string> p_acc{"plot", "accuracy"};
-    const std::vector<std::string> p_gnss{"plot", "gnss", "gnss-legs.csv", "--variation", "4.5E"};
+    const std::vector<std::string> p_gnss{"plot", "gnss", "gnss_legs.csv", "--variation", "4.5E"};
     const std::vector<std::string> card = plus({"card", "--vessel", "9074729"}, db);
     const std::vector<std::string> card_svg = plus(card, {"--format", "svg", "--date", "2027-12-01"});
     const std::vector<std::string> study{"study", "single-course"};
@@ -408,7 +408,7 @@ std::vector<DefaultCheck> checks() {
             "History of B and C: Example, standard compass", "x").says("what it shows, and of which table").in("record.db"),
         val("plot history", "--compass", plus({"plot", "history", "--vessel", "9074729"}, db), "standard", "steering")
             .says("the vessel's only or standard compass").in("record.db"),
-        val("plot gnss", "--title", p_gnss, "GNSS swing: the velocity circle of gnss-legs.csv", "x")
+        val("plot gnss", "--title", p_gnss, "GNSS swing: the velocity circle of gnss_legs.csv", "x")
             .says("what it shows, and of which legs"),
         // card
         val("card", "--compass", card_svg, "standard", "steering").says("the vessel's standard or only compass").in("record.db"),
@@ -475,7 +475,7 @@ protected:
         ::unsetenv("BINNACLE_DATA");
         ::unsetenv("BINNACLE_DB");
         write_file("swing.csv", slurp(examples_dir() / "swing.csv"));
-        write_file("gnss-legs.csv", slurp(examples_dir() / "gnss-legs.csv"));
+        write_file("gnss_legs.csv", slurp(examples_dir() / "gnss_legs.csv"));
         write_file("ship.json", slurp(examples_dir() / "ship.json"));
         // A GNSS swing's legs without cog_sd and sog_sd, so that the default errors are used.
         write_file("legs.csv", "compass_course,cog,sog\n0,10.49,6.354\n45,52.94,6.751\n90,92.27,6.731\n135,133.25,6.312\n"

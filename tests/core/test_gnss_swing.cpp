@@ -42,6 +42,8 @@ TEST(GnssSwing, WithoutNoiseItRecoversTheShipAndTheCurrentExactly) {
     GnssSwingScenario s = example();
     s.velocity_noise_kn = 0;
     s.yaw_amplitude_deg = 0;
+    s.speed_sd_kn = 0;
+    s.compass_sd_deg = 0;
     const auto sim = simulate_gnss_legs(s);
     GnssSwingOptions o;
     o.variation_deg = s.variation_deg;
@@ -215,6 +217,8 @@ TEST(GnssSwing, ASpeedThatChangesWithTheHeadingGoesIntoTheCurrentAndBUnseen) {
     GnssSwingScenario s = example();
     s.velocity_noise_kn = 0;
     s.yaw_amplitude_deg = 0;
+    s.speed_sd_kn = 0;
+    s.compass_sd_deg = 0;
     s.speed_harmonic_kn = 0.1;
     s.speed_harmonic_toward_deg = 0.0;
     GnssSwingOptions o;
@@ -239,6 +243,8 @@ TEST(GnssSwing, LeewayIsAFirstHarmonicOfTheHeadingAndGoesIntoBAndC) {
     GnssSwingScenario s = example();
     s.velocity_noise_kn = 0;
     s.yaw_amplitude_deg = 0;
+    s.speed_sd_kn = 0;
+    s.compass_sd_deg = 0;
     s.leeway_deg = 1.0;
     s.wind_from_deg = 90.0;
     GnssSwingOptions o;
@@ -298,6 +304,8 @@ TEST(GnssSwing, TooFewOrBadlySpreadLegsAreRefusedWithTheReason) {
     GnssSwingScenario s = example();
     s.velocity_noise_kn = 0;
     s.yaw_amplitude_deg = 0;
+    s.speed_sd_kn = 0;
+    s.compass_sd_deg = 0;
     auto legs = legs_of(simulate_gnss_legs(s));
     auto message = [](const std::vector<GnssLeg>& l) {
         try {

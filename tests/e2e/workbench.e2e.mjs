@@ -473,7 +473,7 @@ async function main() {
     await page.screenshot({ path: path.join(outDir, 'workbench-swing-sample.png'), fullPage: true });
   });
 
-  // ---- The GNSS swing (no gyro): examples/gnss-legs.csv, made from 6 kn through the water in a current of
+  // ---- The GNSS swing (no gyro): examples/gnss_legs.csv, made from 6 kn through the water in a current of
   // 0.8 kn setting 070° (east 0.752, north 0.274 kn) with 0.02 kn of noise in each velocity.
   await step('Swing, GNSS mode: the legs CSV opened, the velocity circle drawn', async () => {
     await page.click('#nav-swing');
@@ -481,7 +481,7 @@ async function main() {
     await page.waitForSelector('#swing-gnss-mode:not([hidden])');
     if (await page.isVisible('#swing-gyro-mode')) fail('the gyro swing is still shown in GNSS mode');
     await page.fill('#gnss-variation', '4.5E');
-    await page.setInputFiles('#gnss-open', path.join(root, 'examples/gnss-legs.csv'));
+    await page.setInputFiles('#gnss-open', path.join(root, 'examples/gnss_legs.csv'));
     await page.waitForFunction(() => {
       const img = document.querySelector('#gnss-circle');
       return img && !img.hidden && img.complete && img.naturalWidth > 0;
@@ -489,7 +489,7 @@ async function main() {
     const rows = await page.$$eval('#gnss-rows tr', (t) => t.length);
     if (rows !== 8) fail(`the legs table has ${rows} rows, expected 8`);
     // The picture the page asked for, fetched again as the page does (the page's CSP keeps its blob: URL to <img>).
-    const legsCsv = readFileSync(path.join(root, 'examples/gnss-legs.csv'), 'utf8');
+    const legsCsv = readFileSync(path.join(root, 'examples/gnss_legs.csv'), 'utf8');
     const circle = await page.evaluate(async (csv) => {
       const r = await fetch('/api/plot/gnss', { method: 'POST', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify({ stdin: csv, variation: '4.5E' }) });
       const svg = await r.text();
@@ -521,7 +521,7 @@ async function main() {
       console.log('    SKIPPED: this binnacle has no `swing gnss` yet (GNSS_SWING_NUMBERS runs once it does)');
       return;
     }
-    const expected = JSON.parse(cli(['swing', 'gnss', path.join(root, 'examples/gnss-legs.csv'), '--variation', '4.5E', '--json']));
+    const expected = JSON.parse(cli(['swing', 'gnss', path.join(root, 'examples/gnss_legs.csv'), '--variation', '4.5E', '--json']));
     await page.waitForFunction((b) => Math.abs(Number(document.querySelector('#gnss-B').dataset.value) - b) < 1e-6, expected.coefficients.B);
     for (const k of ['A', 'B', 'C', 'D', 'E']) near(`GNSS ${k}`, await page.getAttribute(`#gnss-${k}`, 'data-value'), expected.coefficients[k], 1e-6);
     near('the current\'s drift', await page.getAttribute('#gnss-current', 'data-drift'), 0.8, 0.05);

@@ -265,11 +265,11 @@ TEST_F(PlotCli, HostileInput) {
 }
 
 TEST_F(PlotCli, GnssVelocityCircleFromTheLegsFileAndStandardInput) {
-    const std::string legs = (clitest::examples_dir() / "gnss-legs.csv").string();
+    const std::string legs = (clitest::examples_dir() / "gnss_legs.csv").string();
     const std::string svg = ok({"plot", "gnss", legs, "--variation", "4.5E"});
     expect_well_formed_svg(svg, "plot gnss");
-    // examples/gnss-legs.csv: 6 kn through the water, a current of 0.8 kn setting 070° (east 0.752, north
-    // 0.274 kn), 0.02 kn of noise in each leg's velocity.
+    // examples/gnss_legs.csv (binnacle simulate gnss): 6 kn through the water, a current of 0.8 kn setting
+    // 070° (east 0.752, north 0.274 kn), 0.08 kn of noise in each 1-s sample, 120 a leg.
     const auto c = with_class(elements(svg, "circle"), "velocity-circle");
     ASSERT_EQ(c.size(), 1u);
     EXPECT_NEAR(c[0].num("data-east-kn"), 0.752, 0.05);
@@ -294,7 +294,7 @@ TEST_F(PlotCli, GnssVelocityCircleFromTheLegsFileAndStandardInput) {
 }
 
 TEST_F(PlotCli, GnssHostileInput) {
-    const std::string legs = (clitest::examples_dir() / "gnss-legs.csv").string();
+    const std::string legs = (clitest::examples_dir() / "gnss_legs.csv").string();
     write_file("few.csv", "compass_course,cog,sog\n000,5,6\n090,95,6\n180,185,6\n");
     write_file("bad.csv", "compass_course,cog,sog\n000,5,6\n045,5x,6\n");
     refused({"plot", "gnss", legs}, std::nullopt, "--variation");  // required

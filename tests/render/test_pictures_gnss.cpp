@@ -27,7 +27,7 @@ GnssSwingScenario scenario(bool noise) {
     s.speed_kn = 6.0;
     s.current_set_deg = 70;
     s.current_drift_kn = 0.8;
-    if (!noise) s.velocity_noise_kn = 0, s.yaw_amplitude_deg = 0;
+    if (!noise) s.velocity_noise_kn = 0, s.yaw_amplitude_deg = 0, s.speed_sd_kn = 0, s.compass_sd_deg = 0;
     return s;
 }
 

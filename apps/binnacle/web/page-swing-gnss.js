@@ -282,7 +282,7 @@ async function openFile(event) {
   const header = csvSplit(lines[0]).map((x) => x.toLowerCase());
   const col = (name) => header.indexOf(name);
   if (col('compass_course') < 0 || col('cog') < 0 || col('sog') < 0) {
-    say(error, `${file.name}: the header must name compass_course, cog and sog (as examples/gnss-legs.csv)`);
+    say(error, `${file.name}: the header must name compass_course, cog and sog (as examples/gnss_legs.csv)`);
     return;
   }
   fill($('#gnss-rows'));

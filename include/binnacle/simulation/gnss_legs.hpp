@@ -35,8 +35,10 @@ struct GnssSwingScenario {
     double velocity_noise_kn = 0.08;       ///< GNSS velocity noise, each component of each sample
     double yaw_amplitude_deg = 2.0;        ///< the helmsman's sinusoidal yaw about the course
     double yaw_period_s = 20.0;
-    double speed_sd_kn = 0;                ///< each leg's own speed offset ΔVᵢ (normal, this sd)
-    double compass_sd_deg = 0;             ///< each leg's compass course error as steered (normal, this sd)
+    /// Each leg's own speed offset ΔVᵢ and compass course error as steered (normal, these sds): by default
+    /// what GnssSwingOptions states (0.05 kn, 0.3°), so that a default swing's errors are the ones it states.
+    double speed_sd_kn = 0.05;
+    double compass_sd_deg = 0.3;
     double speed_harmonic_kn = 0;          ///< a: the speed through the water faster by a heading `toward`
     double speed_harmonic_toward_deg = 0;
     double leeway_deg = 0;                 ///< α₀, the leeway with the wind on the beam
