@@ -189,6 +189,7 @@ std::vector<DefaultCheck> checks() {
     const std::vector<std::string> study{"study", "single-course"};
     const std::vector<std::string> sim_gnss{"simulate", "gnss", "--current", "70,0.8"};
     const std::vector<std::string> gnss{"swing", "gnss", "legs.csv", "--variation", "4.5E"};
+    const std::vector<std::string> gnss_log{"swing", "gnss", "--log", "swing.nmea", "--variation", "7E"};
     const std::vector<std::string> gnss_wmm{"swing", "gnss", "legs.csv", "--variation", "WMM", "--lat", "54.5", "--lon", "18.7"};
     const std::vector<std::string> gnss_rec = plus({"swing", "record", "legs.csv", "--gnss", "--vessel", "9074729", "--date",
                                                     "2026-05-02", "--json"}, db);
@@ -225,6 +226,12 @@ std::vector<DefaultCheck> checks() {
         val("swing gnss", "--date", gnss_wmm, now, "2029-06-01").says("today"),
         val("swing gnss", "--data-dir", plus(gnss_wmm, {"--date", "2026-05-01"}), wmm).says("see binnacle field --help").reads_binnacle_data(),
         reference("swing gnss", gnss),
+        num("swing gnss", "--heading-tolerance", gnss_log, "2.5"),
+        num("swing gnss", "--min-leg", gnss_log, "215"),  // the last leg lasts 211 s: dropped
+        num("swing gnss", "--settle", gnss_log, "30"),
+        val("swing gnss", "--compass-talker", gnss_log, "HC", "XX").says("the one with the most headings"),
+        val("swing gnss", "--time", plus(gnss_log, {"--json"}), "2026-06-01T06:40:00Z", "2026-06-01T07:00:00Z")
+            .says("the log's last leg"),
         num("swing record", "--cog-sd", gnss_rec_v, "1").in("compasses.db"),
         num("swing record", "--sog-sd", gnss_rec_v, "0.1").in("compasses.db"),
         num("swing record", "--speed-sd", gnss_rec_v, "0.1").in("compasses.db"),
@@ -354,6 +361,14 @@ std::vector<DefaultCheck> checks() {
         num("observe cog", "--min-speed", {"observe", "cog", "--cog", "048", "--sog", "4.5", "--compass-course", "045", "--json",
                                            "--variation", "6.9E"}, "5"),
         num("observe cog", "--m-drift", plus(o_cog, given), "2"),
+        num("observe cog", "--current", plus(plus(o_cog, given), {"--current", "070,0.8"}))
+            .instead_of(plus(plus(o_cog, given), {"--current", "070,0.8,0.2"}),
+                        plus(plus(o_cog, given), {"--current", "070,0.8,0.5"}))
+            .says("default 0.2"),
+        num("observe cog", "--m-leeway", plus(plus(o_cog, given), {"--current", "070,0.8"}), "2"),
+        num("observe cog", "--max-current-age", plus(plus(o_cog, given), {"--current-from", "circle.json", "--time", "2026-12-22T11:00:00Z"}), "1"),
+        num("observe cog", "--max-current-distance",
+            plus(plus(o_cog, given), {"--current-from", "circle.json", "--time", "2026-12-22T11:00:00Z", "--lat", "54.55", "--lon", "18.7"}), "2"),
         num("observe cog", "--sog-noise", plus(o_cog, given), "1"),
         num("observe cog", "--m-compass", plus(o_cog, given), "1"),
         val("observe cog", "--m-variation", plus(o_cog, given), "0", "0.5").says("else 0"),
@@ -427,6 +442,8 @@ std::vector<DefaultCheck> checks() {
 std::vector<Exempt> exempt() {
     return {
         {"simulate", "--magnetic", "a flag: its absence is the stated default (compass courses)"},
+        {"observe cog", "--time", "now is the wall clock, which moves between two runs: "
+                                  "KnownCurrent.ObserveHeadingChecksTheFitBeforeUsingIt checks the age at a given time"},
         {"accuracy", "--threads", "all cores: the results do not depend on it (tests/single_course check this)"},
         {"nmea", "source", "UDP port 10110 by default: NmeaSourceSpec.ParsesWhatUsersWrite"},
         {"nmea", "--compass", "the standard compass of the vessel: the record tests (find_compass)"},
@@ -477,6 +494,15 @@ protected:
         write_file("swing.csv", slurp(examples_dir() / "swing.csv"));
         write_file("gnss_legs.csv", slurp(examples_dir() / "gnss_legs.csv"));
         write_file("ship.json", slurp(examples_dir() / "ship.json"));
+        // A velocity-circle fit, as swing gnss --json writes it, of 09:30 UTC at 54.5°N 18.7°E.
+        write_file("circle.json", R"({"method":"gnss-velocity-circle","current":{"east_kn":0.75,"north_kn":0.27,)"
+                                  R"("east_sd_kn":0.03,"north_sd_kn":0.03},"time":"2026-12-22T09:30:00Z",)"
+                                  R"("position":{"lat":54.5,"lon":18.7}})");
+        // The simulated swing of a ship without a gyro, as an NMEA log.
+        {
+            const RunResult sim = bn({"simulate", "--nmea", (examples_dir() / "voyage_gnss_swing.json").string(), "-o", "swing.nmea"});
+            ASSERT_EQ(sim.exit_code, 0) << sim.describe();
+        }
         // A GNSS swing's legs without cog_sd and sog_sd, so that the default errors are used.
         write_file("legs.csv", "compass_course,cog,sog\n0,10.49,6.354\n45,52.94,6.751\n90,92.27,6.731\n135,133.25,6.312\n"
                                "180,179.37,5.687\n225,228.51,5.243\n270,276.67,5.287\n315,324.25,5.731\n");
