@@ -61,6 +61,7 @@ struct NmeaCliOptions {
     double window_s = 60, max_rot = 5, max_heading_sd = 1.5, min_speed = 4, bin_deg = 10, half_life_days = 30;
     double drift_limit = 1, limit = 3, coefficient_limit = 1;
     int min_observations = 10;
+    double circle_window_min = 180;
     std::string output, output_format = "nmea", output_talker = "HC";
     std::string observations;
     double report_every_s = 0;
@@ -197,6 +198,7 @@ MonitorOptions monitor_options(const NmeaCliOptions& o) {
     m.deviation_limit_deg = o.limit;
     m.coefficient_limit_deg = o.coefficient_limit;
     m.min_observations = o.min_observations;
+    m.circle_window_s = o.circle_window_min * 60.0;
     m.compass_talker = o.compass_talker;
     m.true_heading_talker = o.true_talker;
     m.hdm_is_uncorrected = o.hdm_uncorrected;
@@ -446,6 +448,11 @@ Runner add_nmea(CLI::App& app) {
     cmd->add_option("--min-observations", o->min_observations, "observations before any alarm or recommendation")
         ->check(CLI::Range(1, 100000))
         ->capture_default_str();
+    cmd->add_option("--circle-window", o->circle_window_min,
+                    "no gyro (no HDT/THS): the velocity circle fits the steady legs that ended within this many "
+                    "minutes of the latest")
+        ->check(finite_range(10, 10080))
+        ->capture_default_str();
     cmd->add_option("--output", o->output,
                     "the corrected heading out: - (standard output; the report then goes to stderr), FILE, or "
                     "udp://HOST:PORT")->check(names_file());
@@ -469,6 +476,8 @@ Runner add_nmea(CLI::App& app) {
              "  binnacle simulate --nmea examples/voyage.json | binnacle nmea - --coefficients 0.3,1.0,-1.1,1.3,0.4 "
              "--lambda 0.92 --json\n"
              "  nc 192.168.1.10 10110 | binnacle nmea - --vessel 9074729 --output - --idle-timeout 30   # each line as it comes\n"
+             "  binnacle simulate --nmea examples/voyage_gnss_swing.json | binnacle nmea - --coefficients "
+             "0.3,1.0,-1.1,1.3,0.4 --lambda 0.92 --circle-window 90   # no gyro: the velocity circle\n"
              "Stop a stream with Ctrl-C: the report follows. Malformed lines are counted, never fatal.");
     return [o] { return run_nmea(*o); };
 }

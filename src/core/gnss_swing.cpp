@@ -349,6 +349,9 @@ GnssSwing gnss_swing(std::span<const GnssLeg> legs, const GnssSwingOptions& o) {
     SwingAnalysis& sw = out.swing;
     sw.coefficients = c;
     if (dof > 0) sw.std_errors = Coefficients{sd(3), sd(4), sd(5), sd(6), sd(7)};
+    if (dof > 0)
+        for (int r = 0; r < 5; ++r)
+            for (int k = 0; k < 5; ++k) out.coefficient_covariance[static_cast<std::size_t>(r * 5 + k)] = cov(3 + r, 3 + k);
     sw.observations = static_cast<int>(legs.size());
     sw.distinct_headings = start.distinct_headings;
     sw.seed = seed_constants(c);

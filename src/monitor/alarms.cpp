@@ -66,20 +66,24 @@ void DeviationMonitor::evaluate_alarms(double t) {
     const Coverage cov = coverage_of(bins_, o.bin_width_deg);
     const bool full_mode = cov.occupied >= o.full_min_bins && cov.largest_gap_deg < 180.0 &&
                            full.eigen_ratio >= o.full_min_eigen_ratio;
-    const Solved& s = full_mode ? full : bc;
-    const Scan scan = scan_curve(s, full_mode, table_, o);
+    update_alarms(alarms_, events_, full_mode ? full : bc, full_mode, table_, o, t);
+}
+
+void monitor_detail::update_alarms(std::vector<Alarm>& alarms, std::vector<AlarmEvent>& events, const Solved& s,
+                                   bool full_mode, const CompassTable& table, const MonitorOptions& o, double t) {
+    const Scan scan = scan_curve(s, full_mode, table, o);
     const std::size_t iB = full_mode ? 1 : 0, iC = full_mode ? 2 : 1;
 
-    for (Alarm& a : alarms_) {
+    for (Alarm& a : alarms) {
         AlarmReading r;
         switch (a.kind) {
             case AlarmKind::deviation_drift: r = on_curve(scan.drift, o.drift_limit_deg); break;
             case AlarmKind::deviation_limit: r = on_curve(scan.dev, o.deviation_limit_deg); break;
             case AlarmKind::b_moved:
-                r = moved(s, s.c.B, table_.coefficients.B, static_cast<Eigen::Index>(iB), o.coefficient_limit_deg);
+                r = moved(s, s.c.B, table.coefficients.B, static_cast<Eigen::Index>(iB), o.coefficient_limit_deg);
                 break;
             case AlarmKind::c_moved:
-                r = moved(s, s.c.C, table_.coefficients.C, static_cast<Eigen::Index>(iC), o.coefficient_limit_deg);
+                r = moved(s, s.c.C, table.coefficients.C, static_cast<Eigen::Index>(iC), o.coefficient_limit_deg);
                 break;
             case AlarmKind::ade_moved:
                 // A, D, E are estimated only in full mode; the one nearest to (or furthest past) its limit
@@ -87,9 +91,9 @@ void DeviationMonitor::evaluate_alarms(double t) {
                 r.limit_deg = o.coefficient_limit_deg;
                 if (full_mode) {
                     const AlarmReading each[] = {
-                        moved(full, full.c.A, table_.coefficients.A, 0, o.coefficient_limit_deg),
-                        moved(full, full.c.D, table_.coefficients.D, 3, o.coefficient_limit_deg),
-                        moved(full, full.c.E, table_.coefficients.E, 4, o.coefficient_limit_deg)};
+                        moved(s, s.c.A, table.coefficients.A, 0, o.coefficient_limit_deg),
+                        moved(s, s.c.D, table.coefficients.D, 3, o.coefficient_limit_deg),
+                        moved(s, s.c.E, table.coefficients.E, 4, o.coefficient_limit_deg)};
                     double best = -std::numeric_limits<double>::infinity();
                     for (const AlarmReading& e : each) {
                         const double score = e.se_deg > 0 ? (e.value_deg - e.limit_deg) / e.se_deg : e.value_deg - e.limit_deg;
@@ -111,10 +115,10 @@ void DeviationMonitor::evaluate_alarms(double t) {
         if (!a.active && value > a.limit_deg && value - a.limit_deg >= o.alarm_sigma * se && se <= o.max_alarm_se_deg) {
             a.active = true;
             a.raised_time_s = t;
-            events_.push_back({t, a.kind, true, value, se, course});
+            events.push_back({t, a.kind, true, value, se, course});
         } else if (a.active && value < a.limit_deg - o.hysteresis_deg) {
             a.active = false;
-            events_.push_back({t, a.kind, false, value, se, course});
+            events.push_back({t, a.kind, false, value, se, course});
         }
         a.message = alarm_message(a.kind, r);
     }

@@ -109,6 +109,16 @@ DeviationMonitor::DeviationMonitor(const CompassTable& table, MonitorOptions opt
     need(o.full_min_bins >= 5, "full_min_bins must be at least 5 (five coefficients)");
     if (o.variation_source == VariationSource::model && !o.variation_function && !o.model)
         options_.model = GeomagneticModel::wmm2025();
+    need(std::isfinite(o.circle_window_s) && o.circle_window_s > 0, "circle_window_s must be positive");
+    {
+        GnssLogOptions legs = o.circle_legs;
+        if (!o.compass_talker.empty()) legs.compass_talker = o.compass_talker;
+        legs.hdm_is_uncorrected = o.hdm_is_uncorrected;
+        legs.sender_variation = false;  // each leg's variation is the monitor's (circle.cpp)
+        circle_finder_.emplace(legs);
+        circle_finder_->stream();
+    }
+    circle_.window_s = o.circle_window_s;
     bc_estimate_ = table_.coefficients;
     full_estimate_ = table_.coefficients;
     bins_.resize(static_cast<std::size_t>(std::lround(360.0 / o.bin_width_deg)));

@@ -53,6 +53,15 @@ struct Scan {
 
 Scan scan_curve(const Solved& s, bool full, const CompassTable& table, const MonitorOptions& o);
 
+/// The alarms held against the solved estimate `s` (A…E when `full`, else B and C with the table's A, D,
+/// E) at feed time t: each alarm's reading updated, raised or cleared (events appended). alarms.cpp.
+void update_alarms(std::vector<Alarm>& alarms, std::vector<AlarmEvent>& events, const Solved& s, bool full,
+                   const CompassTable& table, const MonitorOptions& o, double t);
+
+/// The report's line on the velocity circle (circle.cpp): its legs, span, current and speed, or why there is
+/// no circle yet. `now_s`: the report's time.
+std::string circle_reference_text(const MonitorCircleStatus& status, double now_s);
+
 /// The course bins with weight (at least half an observation): how many, and the largest empty arc, degrees.
 struct Coverage {
     int occupied = 0;

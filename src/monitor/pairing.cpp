@@ -138,6 +138,7 @@ void DeviationMonitor::feed(double time_s, const nmea::Sentence& sentence) {
         ++counts_.invalid;
     else
         ++counts_.ignored;
+    if (!true_heading_used_) feed_circle(t, sentence);
 }
 
 void DeviationMonitor::on_compass(double t, double heading_deg, std::optional<double> variation_deg,
@@ -151,6 +152,13 @@ void DeviationMonitor::on_compass(double t, double heading_deg, std::optional<do
 }
 
 void DeviationMonitor::on_true(double t, double heading_deg, const nmea::Talker&) {
+    if (!true_heading_used_) {
+        // A gyro: the pairs are the reference from now on, the velocity circle is not needed.
+        true_heading_used_ = true;
+        circle_finder_.reset();
+        circle_legs_.clear();
+        circle_ = MonitorCircleStatus{};
+    }
     const double h = wrap_360(heading_deg + options_.gyro_error_deg);
     if (pending_) resolve_pending(t, h);
     last_true_ = Timed{t, h};

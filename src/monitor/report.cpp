@@ -66,7 +66,37 @@ MonitorReport DeviationMonitor::report() const {
                         sfull.eigen_ratio >= o.full_min_eigen_ratio;
     r.mode = r.full.determined ? EstimateMode::full : EstimateMode::single_course;
     r.estimate = r.full.determined ? r.full : r.single_course;
-    const Solved& active = r.full.determined ? sfull : sbc;
+    // Without a gyro: the velocity circle's fit is the estimate in force (circle.cpp).
+    std::optional<Solved> circle;
+    if (!true_heading_used_) {
+        MonitorCircleStatus st = circle_;
+        st.window_s = o.circle_window_s;
+        st.legs_in_window = static_cast<int>(std::count_if(circle_legs_.begin(), circle_legs_.end(), [&](const CircleLeg& l) {
+            return l.span.end_s >= last_time_ - o.circle_window_s;
+        }));
+        if (!st.fit && st.why_no_fit.empty())
+            st.why_no_fit = st.legs_found > 0 ? "no leg with a variation yet" : "no steady leg yet";
+        if (st.fit) {
+            const MonitorCircle& f = *st.fit;
+            Solved s;
+            s.c = from_degrees(f.coefficients);
+            s.cov = Eigen::MatrixXd(5, 5);
+            for (Eigen::Index i = 0; i < 5; ++i)
+                for (Eigen::Index k = 0; k < 5; ++k) s.cov(i, k) = f.covariance[static_cast<std::size_t>(i * 5 + k)];
+            s.weight = f.legs;
+            circle = s;
+            r.mode = EstimateMode::full;
+            r.estimate.coefficients = f.coefficients;
+            r.estimate.std_errors = f.std_errors;
+            r.estimate.sigma_deg = 0;
+            r.estimate.effective_observations = f.legs;
+            r.estimate.eigen_ratio = 0;
+            r.estimate.determined = true;
+        }
+        r.circle = std::move(st);
+    }
+    const bool full_curve = circle || r.full.determined;
+    const Solved& active = circle ? *circle : r.full.determined ? sfull : sbc;
     const Coefficients est = active.c;
 
     for (std::size_t i = 0; i < bins.size(); ++i) {
@@ -92,14 +122,14 @@ MonitorReport DeviationMonitor::report() const {
         r.bins.push_back(cb);
     }
 
-    const Scan scan = scan_curve(active, r.full.determined, table_, o);
+    const Scan scan = scan_curve(active, full_curve, table_, o);
     r.max_drift_deg = rad_to_deg(scan.max_drift);
     r.max_drift_course_deg = rad_to_deg(scan.max_drift_course);
     r.max_deviation_deg = rad_to_deg(scan.max_dev);
     r.max_deviation_course_deg = rad_to_deg(scan.max_dev_course);
 
     // Worst courses: the estimate's, then the three bins (with data) farthest from the table.
-    if (counts_.observations > 0) {
+    if (counts_.observations > 0 || circle) {
         WorstCourse wc;
         wc.compass_course_deg = r.max_drift_course_deg;
         const double kk = deg_to_rad(wc.compass_course_deg);
@@ -132,7 +162,12 @@ MonitorReport DeviationMonitor::report() const {
     const bool drift = active_alarm(AlarmKind::deviation_drift), limit = active_alarm(AlarmKind::deviation_limit),
                bm = active_alarm(AlarmKind::b_moved), cm = active_alarm(AlarmKind::c_moved),
                ade = active_alarm(AlarmKind::ade_moved);
-    if (counts_.observations < static_cast<std::uint64_t>(std::max(o.min_observations, 0))) {
+    if (r.circle && !circle) {
+        r.recommendation = Recommendation::insufficient_data;
+        r.recommendation_text = fmt::format("insufficient data: no gyro, and no velocity circle yet ({})",
+                                            r.circle->why_no_fit.empty() ? std::string("no steady leg yet")
+                                                                         : r.circle->why_no_fit);
+    } else if (!circle && counts_.observations < static_cast<std::uint64_t>(std::max(o.min_observations, 0))) {
         r.recommendation = Recommendation::insufficient_data;
         r.recommendation_text = fmt::format("insufficient data: {} steady observations of the {} needed", counts_.observations,
                                             o.min_observations);
@@ -145,13 +180,18 @@ MonitorReport DeviationMonitor::report() const {
         r.recommendation = Recommendation::actualize_now;
         r.recommended_course_deg = last_observation_ ? std::optional<double>(last_observation_->compass_course_deg)
                                                      : std::nullopt;
+        if (circle && !r.circle->fit->leg_results.empty())
+            r.recommended_course_deg = r.circle->fit->leg_results.back().compass_course_deg;
         r.recommendation_text = fmt::format(
             "actualize now on this course (compass course {:05.1f}°): restore B and C by the single-course method",
             r.recommended_course_deg.value_or(0));
     } else {
         r.recommendation = Recommendation::table_holds;
-        r.recommendation_text = fmt::format("table holds: {} bins observed, largest drift from the table {:.2f}°",
-                                            r.occupied_bins, r.max_drift_deg);
+        r.recommendation_text =
+            circle ? fmt::format("table holds: velocity circle of {} legs, largest drift from the table {:.2f}°",
+                                 r.circle->fit->legs, r.max_drift_deg)
+                   : fmt::format("table holds: {} bins observed, largest drift from the table {:.2f}°", r.occupied_bins,
+                                 r.max_drift_deg);
     }
     return r;
 }

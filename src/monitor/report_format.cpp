@@ -140,6 +140,61 @@ std::string monitor_report_json(const MonitorReport& r, int indent) {
                    {"hk_implausible", r.counts.hk_implausible},
                    {"rejected", rejected}};
     j["last_observation"] = r.last_observation ? observation_object(*r.last_observation) : json(nullptr);
+    if (r.circle) {
+        // Without a gyro only: the reference the estimate rests on (docs/monitor.md §Without a gyro).
+        const MonitorCircleStatus& st = *r.circle;
+        j["heading_reference"] = "velocity_circle";
+        json vc;
+        vc["window"] = st.window_s;
+        vc["legs_found"] = st.legs_found;
+        vc["legs_in_window"] = st.legs_in_window;
+        vc["legs_without_variation"] = st.legs_without_variation;
+        vc["rejected_stretches"] = {{"too_short", st.rejected[0]}, {"slow", st.rejected[1]}, {"no_gnss", st.rejected[2]}};
+        vc["why_no_fit"] = st.why_no_fit.empty() ? json(nullptr) : json(st.why_no_fit);
+        if (st.fit) {
+            const MonitorCircle& c = *st.fit;
+            json legs = json::array();
+            for (std::size_t i = 0; i < c.leg_results.size(); ++i) {
+                const GnssLegResult& l = c.leg_results[i];
+                json leg = {{"compass_course", l.compass_course_deg}, {"true_heading", l.true_heading_deg},
+                            {"deviation", l.deviation_deg},          {"m_deviation", l.m_deviation_deg},
+                            {"residual", l.residual_deg},            {"drift_angle", l.drift_angle_deg},
+                            {"flagged", l.flagged}};
+                if (i < c.spans.size()) {
+                    leg["start"] = c.spans[i].start_s;
+                    leg["end"] = c.spans[i].end_s;
+                }
+                legs.push_back(leg);
+            }
+            vc["fit"] = {{"time", c.time_s},
+                         {"first_leg_start", c.first_leg_start_s},
+                         {"legs", c.legs},
+                         {"distinct_courses", c.distinct_courses},
+                         {"current",
+                          {{"set", c.current.set_deg},
+                           {"drift_kn", c.current.drift_kn},
+                           {"east_kn", c.current.east_kn},
+                           {"north_kn", c.current.north_kn},
+                           {"set_sd", opt(c.current.set_sd_deg)},
+                           {"drift_sd_kn", opt(c.current.drift_sd_kn)},
+                           {"east_sd_kn", opt(c.current.east_sd_kn)},
+                           {"north_sd_kn", opt(c.current.north_sd_kn)}}},
+                         {"speed_through_water_kn", c.speed_kn},
+                         {"speed_sd_kn", opt(c.speed_sd_kn)},
+                         {"coefficients", coefficients_json(c.coefficients)},
+                         {"std_errors", coefficients_json(c.std_errors)},
+                         {"scatter_ratio", opt(c.scatter_ratio)},
+                         {"latitude", opt(c.latitude_deg)},
+                         {"longitude", opt(c.longitude_deg)},
+                         {"variation", c.variation_deg},
+                         {"warnings", c.warnings},
+                         {"legs_detail", legs}};
+        } else {
+            vc["fit"] = nullptr;
+        }
+        vc["text"] = circle_reference_text(st, r.time_s);
+        j["velocity_circle"] = vc;
+    }
     return j.dump(indent);
 }
 
@@ -149,6 +204,12 @@ std::string monitor_report_text(const MonitorReport& r) {
                            r.date.empty() ? std::string() : fmt::format(" ({})", r.date),
                            r.mode == EstimateMode::full ? "full (A-E)" : "single-course (B, C; A, D, E from the table)",
                            r.counts.observations));
+    if (r.circle) {
+        out.append(circle_reference_text(*r.circle, r.time_s)).append("\n");
+        if (r.circle->fit)
+            for (const std::string& w : r.circle->fit->warnings) out.append("  circle: ").append(w).append("\n");
+        out.append("\n");
+    }
     const CoefficientsDeg tab = to_degrees(r.table.coefficients);
     const auto est = as_array(r.estimate.coefficients), se = as_array(r.estimate.std_errors), t = as_array(tab);
     out.append("Coefficients (degrees = exact x 180/pi)\n         estimate   std. error      table     change\n");
@@ -159,9 +220,18 @@ std::string monitor_report_text(const MonitorReport& r) {
                                format_number(t[i], 2, true),
                                estimated ? format_number(est[i] - t[i], 2, true) + "°" : std::string()));
     }
-    out.append(fmt::format("Scatter of one observation {:.2f}°, {:.1f} effective observations; B and C {}\n\n",
-                           r.estimate.sigma_deg, r.estimate.effective_observations,
-                           r.single_course.determined ? "both determined" : "not yet separable (too few courses)"));
+    if (r.circle && r.circle->fit) {
+        const MonitorCircle& c = *r.circle->fit;
+        out.append(fmt::format("From the velocity circle of {} legs on {} compass courses{}; the course bins below hold "
+                               "observations with a gyro (none here)\n\n",
+                               c.legs, c.distinct_courses,
+                               c.scatter_ratio ? fmt::format(", scatter {:.2f} of the legs' stated errors", *c.scatter_ratio)
+                                               : std::string()));
+    } else {
+        out.append(fmt::format("Scatter of one observation {:.2f}°, {:.1f} effective observations; B and C {}\n\n",
+                               r.estimate.sigma_deg, r.estimate.effective_observations,
+                               r.single_course.determined ? "both determined" : "not yet separable (too few courses)"));
+    }
     out.append(fmt::format("Coverage: {} of {} bins, largest empty arc {:.0f}°\n", r.occupied_bins, r.bins.size(),
                            r.largest_gap_deg));
     out.append("   bin       count   course   observed     s.e.      table   estimate\n");

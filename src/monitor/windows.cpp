@@ -187,6 +187,10 @@ void DeviationMonitor::close_window() {
 void DeviationMonitor::flush() {
     resolve_pending(std::nullopt, 0);
     if (window_.active) reject(RejectReason::incomplete);
+    if (circle_finder_ && !true_heading_used_) {
+        circle_finder_->close_stretch();
+        if (circle_finder_->has_legs()) take_circle_legs();
+    }
 }
 
 void DeviationMonitor::decay_to(double t) {

@@ -19,6 +19,7 @@
 // Degrees and knots at this edge; radians inside gnss_swing.cpp.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <istream>
@@ -121,6 +122,10 @@ struct GnssSwing {
     /// is above 1, never divided (docs/gnss-swing.md). Absent with no degrees of freedom.
     std::optional<double> scatter_ratio;
     int iterations = 0;
+    /// The joint covariance of the exact A…E (row-major 5 × 5, dimensionless², scaled as the standard
+    /// errors are), all zero with no degrees of freedom: for the error of the fitted deviation curve on any
+    /// course (the deviation monitor without a gyro, monitor.hpp).
+    std::array<double, 25> coefficient_covariance{};
     std::optional<GnssReferenceCheck> reference_check;
     std::vector<std::string> warnings;
 };

@@ -109,6 +109,22 @@ public:
     /// or no leg (the message gives the stretches rejected and why).
     GnssLogLegs finish(const std::string& source) const;
 
+    // --- Streaming: the legs as they end (the deviation monitor without a gyro, monitor.hpp) ----------
+    /// Turns streaming on (before the first feed): each steady stretch is closed as soon as the heading
+    /// that ends it (out of the tolerance, or after a gap) is fed, by the same rules as finish(); its legs
+    /// and rejections are kept for take_legs(), and every sample before the open stretch is dropped, so
+    /// the memory held is the open stretch's. Only one compass is kept: the talker asked for, else the
+    /// first heard (HDG; HDM only when declared uncorrected and heard before any HDG).
+    void stream() noexcept { streaming_ = true; }
+    /// Streaming: closes the open stretch as the end of the feed closes it (not as a turn: nothing dropped
+    /// before its end).
+    void close_stretch();
+    /// Streaming: whether take_legs() has legs or rejections to give.
+    bool has_legs() const noexcept { return !streamed_.legs.empty() || !streamed_.summary.rejected.empty(); }
+    /// Streaming: the legs (with their spans) and the rejected stretches found since the last call, in time
+    /// order, and the counts of stretches, turn fragments and GNSS splits since the start.
+    GnssLogLegs take_legs();
+
     struct Compass {
         double t = 0, deg = 0;
         long line = 0;
@@ -126,6 +142,34 @@ public:
     };
 
 private:
+    /// A steady stretch: compass indices, inclusive; `turned` when a heading out of the tolerance ended it.
+    struct Stretch {
+        std::size_t first = 0, last = 0;
+        bool turned = false;
+    };
+    /// The stretch rule, one heading at a time: every heading within the tolerance of the stretch's mean,
+    /// no gap longer than max_gap_s. Used by finish() and by streaming alike.
+    class StretchTracker {
+    public:
+        /// The heading at compass index i: the stretch it ended (the one before it), if it ended one.
+        std::optional<Stretch> add(const GnssLogOptions& o, std::size_t i, double t, double deg);
+        std::size_t first() const noexcept { return first_; }
+        bool started() const noexcept { return started_; }
+        /// The samples before the open stretch were dropped: `by` indices fewer.
+        void shift(std::size_t by) noexcept { first_ -= by; }
+
+    private:
+        void start(std::size_t i, double t, double deg);
+        std::size_t first_ = 0;
+        double ref_ = 0, su_ = 0, lo_ = 0, hi_ = 0, last_t_ = 0;
+        bool started_ = false;
+    };
+    /// The legs of one stretch into `out` (its legs, spans, rejections and counts).
+    void legs_of_stretch(const std::vector<Compass>& compass, const Stretch& st, const std::vector<Velocity>& gnss,
+                         GnssLogLegs& out) const;
+    /// Streaming: a compass heading of the compass kept.
+    void stream_compass(const Compass& c);
+
     GnssLogOptions options_;
     GnssLogSummary summary_;
     std::vector<Compass> compass_;
@@ -134,6 +178,12 @@ private:
     std::string rmc_label_, vtg_label_;
     double last_t_ = 0;
     bool have_t_ = false;
+    // Streaming
+    bool streaming_ = false;
+    bool locked_ = false, locked_hdm_ = false;
+    std::uint16_t locked_talker_ = 0;
+    StretchTracker tracker_;
+    GnssLogLegs streamed_;
 };
 
 /// Reads the log at `path` (plain or gzip, any time-stamp prefix `binnacle nmea` reads; "-" standard

@@ -34,6 +34,8 @@
 #include "binnacle/nmea/nmea.hpp"
 #include "binnacle/record/record.hpp"
 #include "binnacle/core/compass_table.hpp"
+#include "binnacle/core/gnss_swing.hpp"
+#include "binnacle/monitor/gnss_log.hpp"
 
 namespace binnacle {
 
@@ -123,6 +125,16 @@ struct MonitorOptions {
 
     /// Observations kept in memory for observations() (the oldest dropped first); counts are kept in full.
     std::size_t kept_observations = 10000;
+
+    // --- Without a gyro: the velocity circle (docs/monitor.md §Without a gyro) -----------------------
+    /// When the feed gives no true heading (no HDT/THS used), the same sentences go to a GnssLegFinder
+    /// (gnss_log.hpp, these rules; its compass talker and HDM declaration are the monitor's), and each time
+    /// a steady leg ends the legs that ended within this many seconds of it are fitted by the velocity
+    /// circle (gnss_swing, core/gnss_swing.hpp): the current, the speed and A…E, which the alarms then use
+    /// in place of the pair-based estimate. COG is never taken as the heading. > 0; default 3 h.
+    double circle_window_s = 3 * 3600.0;
+    GnssLogOptions circle_legs;
+    GnssSwingOptions circle_swing;  ///< the circle's error model (each leg's variation is the monitor's)
 };
 
 /// One steady window, averaged. Degrees, east positive.
@@ -247,6 +259,40 @@ struct WorstCourse {
     std::string basis;         ///< "bin" (data) or "estimate" (the curve's worst course)
 };
 
+/// The velocity-circle fit of a feed without a gyro: the legs of the window, the current, A…E.
+struct MonitorCircle {
+    double time_s = 0;              ///< when fitted: the end of its newest leg
+    double window_s = 0;            ///< the window it looked back over
+    double first_leg_start_s = 0;   ///< the start of its oldest leg
+    int legs = 0;
+    int distinct_courses = 0;
+    GnssCurrent current;
+    double speed_kn = 0;            ///< through the water
+    std::optional<double> speed_sd_kn;
+    CoefficientsDeg coefficients;   ///< exact × 180/π
+    CoefficientsDeg std_errors;     ///< zero when nothing is left over (5 legs)
+    std::array<double, 25> covariance{};  ///< of the exact A…E (GnssSwing::coefficient_covariance)
+    std::optional<double> scatter_ratio;
+    std::vector<std::string> warnings;  ///< the circle's (gnss_swing's)
+    std::optional<double> latitude_deg, longitude_deg;  ///< the mean of the legs' positions
+    double variation_deg = 0;       ///< the mean of the legs' variations
+    std::vector<GnssLegResult> leg_results;  ///< each leg against the fit, oldest first
+    std::vector<GnssLogLegSpan> spans;       ///< where each leg was in the feed (lines: sentence numbers)
+};
+
+/// The monitor's heading reference without a gyro: the legs it has, the fit, or why there is none.
+struct MonitorCircleStatus {
+    double window_s = 0;
+    int legs_found = 0;             ///< steady legs found since the start
+    int legs_in_window = 0;         ///< of them, ended within window_s of the report's time
+    int legs_without_variation = 0; ///< found but not used: no variation (no position or date, no HDG field)
+    std::array<int, 3> rejected{};  ///< steady stretches not made legs: too_short, slow, no_gnss (GnssLogRejection)
+    std::optional<MonitorCircle> fit;  ///< the latest fit (kept until the next one)
+    /// Empty when the latest legs gave the fit; else why the window's legs gave none (fewer than 5 courses,
+    /// a half circle, no leg yet …).
+    std::string why_no_fit;
+};
+
 struct MonitorReport {
     double time_s = 0;                 ///< last feed time
     std::string date;                  ///< last GNSS date YYYY-MM-DD, or empty
@@ -270,6 +316,9 @@ struct MonitorReport {
     std::string recommendation_text;
     MonitorCounts counts;
     std::optional<MonitorObservation> last_observation;
+    /// Present only when the feed gave no true heading (no HDT/THS used): the velocity circle. With a fit,
+    /// `mode` is full, `estimate` is the circle's and the alarms, the drift and the recommendation rest on it.
+    std::optional<MonitorCircleStatus> circle;
 };
 
 /// The monitor. A value type: copyable, no hidden globals; not thread-safe (one feeder).
@@ -342,6 +391,10 @@ private:
     /// sin KK and cos KK of the observation's compass course, computed once by add_observation().
     void update_estimates(const MonitorObservation& o, double sin_kk, double cos_kk);
     void evaluate_alarms(double t);
+    /// Without a gyro: the sentence to the leg finder; its new legs into the window, fitted.
+    void feed_circle(double t, const nmea::Sentence& sentence);
+    void take_circle_legs();
+    void fit_circle(double t);
 
     CompassTable table_;
     MonitorOptions options_;
@@ -367,6 +420,16 @@ private:
     std::optional<MonitorObservation> last_observation_;
     std::vector<Alarm> alarms_;
     std::vector<AlarmEvent> events_;
+
+    // Without a gyro
+    struct CircleLeg {
+        GnssLeg leg;
+        GnssLogLegSpan span;
+    };
+    bool true_heading_used_ = false;
+    std::optional<GnssLegFinder> circle_finder_;
+    std::deque<CircleLeg> circle_legs_;
+    MonitorCircleStatus circle_;
 };
 
 /// The report in a navigator's words (several lines, ending with a newline).
