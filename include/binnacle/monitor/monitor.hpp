@@ -16,7 +16,10 @@
 //                         used once the courses cover the circle);
 //   alarms                deviation drift from the table, the Register's 3°, B or C moved: raised once,
 //                         with hysteresis, with their evidence in standard errors;
-//   report                MonitorReport, as text or JSON; actualization_candidate for the record.
+//   report                MonitorReport, as text or JSON; actualization_candidate for the record;
+//   without a gyro        no HDT/THS: the steady legs (gnss_log.hpp, streamed) of a rolling window fitted by
+//                         the velocity circle (gnss_swing) each time a leg ends; the alarms use its A…E;
+//                         COG is never the heading (MonitorReport::circle, docs/monitor.md §6).
 //
 // Radians inside; degrees in every public member (names say so); time in seconds of the feed's clock.
 #pragma once
