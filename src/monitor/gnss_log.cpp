@@ -214,7 +214,7 @@ GnssLogLegs GnssLegFinder::finish(const std::string& source) const {
     if (by_talker.empty()) {
         if (!any_hdg && any_hdm && !o.hdm_is_uncorrected)
             throw InputError("the log's only compass heading is HDM, which senders correct for deviation: if it is "
-                             "the compass's uncorrected heading, say so (hdm_is_uncorrected)",
+                             "the compass's uncorrected heading, declare it so (GnssLogOptions::hdm_is_uncorrected; binnacle swing gnss --hdm-uncorrected)",
                              source);
         if (!o.compass_talker.empty() && !compass_.empty())
             throw InputError(fmt::format("no compass heading from talker {} in the log", o.compass_talker), source);
