@@ -26,6 +26,8 @@ binnacle_fuzz_target(adjust_session LINK binnacle::ship)
 binnacle_fuzz_target(observation_file LINK binnacle::single_course)
 binnacle_fuzz_target(analysis_file LINK binnacle::core)
 binnacle_fuzz_target(record_import LINK binnacle::record)
+binnacle_fuzz_target(gnss_legs LINK binnacle::core)
+binnacle_fuzz_target(current_fit LINK binnacle::sea)
 # The mapping is apps/binnacle/workbench_api.cpp alone (the command table, workbench_commands.cpp, needs the
 # whole program): fmt, nlohmann-json, the process runner's result type and core's quote_input (the error
 # replies escape the request's text).

@@ -60,5 +60,7 @@ void fuzz_observation_file(std::string_view input);
 void fuzz_analysis_file(std::string_view input);
 void fuzz_record_import(std::string_view input);
 void fuzz_workbench(std::string_view input);
+void fuzz_gnss_legs(std::string_view input);
+void fuzz_current_fit(std::string_view input);
 
 }  // namespace binnacle::fuzz

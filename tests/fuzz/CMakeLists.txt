@@ -8,6 +8,7 @@ binnacle_test_suite(binnacle_fuzz_replay_tests LABELS unit fuzz TIMEOUT 300
           ${fuzz_dir}/fuzz_ship_file.cpp ${fuzz_dir}/fuzz_voyage_file.cpp ${fuzz_dir}/fuzz_corrector_file.cpp
           ${fuzz_dir}/fuzz_adjust_session.cpp ${fuzz_dir}/fuzz_observation_file.cpp
           ${fuzz_dir}/fuzz_analysis_file.cpp ${fuzz_dir}/fuzz_record_import.cpp ${fuzz_dir}/fuzz_workbench.cpp
+          ${fuzz_dir}/fuzz_gnss_legs.cpp ${fuzz_dir}/fuzz_current_fit.cpp
           ${PROJECT_SOURCE_DIR}/apps/binnacle/workbench_api.cpp)
 target_include_directories(binnacle_fuzz_replay_tests PRIVATE ${fuzz_dir} ${PROJECT_SOURCE_DIR}/apps/binnacle)
 target_compile_definitions(binnacle_fuzz_replay_tests PRIVATE

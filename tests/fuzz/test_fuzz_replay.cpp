@@ -43,6 +43,8 @@ const Target targets[] = {
     {"analysis_file", binnacle::fuzz::fuzz_analysis_file},
     {"record_import", binnacle::fuzz::fuzz_record_import},
     {"workbench", binnacle::fuzz::fuzz_workbench},
+    {"gnss_legs", binnacle::fuzz::fuzz_gnss_legs},
+    {"current_fit", binnacle::fuzz::fuzz_current_fit},
 };
 
 const fs::path source_dir = BINNACLE_SOURCE_DIR;
