@@ -511,16 +511,14 @@ async function main() {
     await page.screenshot({ path: path.join(outDir, 'workbench-swing-gnss.png'), fullPage: true });
   });
 
-  // Needs `binnacle swing gnss` (issue 16, another branch): runs when the server offers it, else says SKIPPED.
+  // The page's numbers are `binnacle swing gnss --json`'s, and the log upload is offered (--log exists).
   await step('Swing, GNSS mode: the numbers of swing gnss --json (GNSS_SWING_NUMBERS)', async () => {
     const offered = await page.evaluate(async () => {
       const info = await (await fetch('/api/info')).json();
       return (info.commands || []).some((x) => x.path === 'swing/gnss');
     });
-    if (!offered) {
-      console.log('    SKIPPED: this binnacle has no `swing gnss` yet (GNSS_SWING_NUMBERS runs once it does)');
-      return;
-    }
+    if (!offered) fail('the server does not offer swing/gnss');
+    if (await page.isHidden('#gnss-log-label')) fail('the NMEA log upload is hidden although swing gnss has --log');
     const expected = JSON.parse(cli(['swing', 'gnss', path.join(root, 'examples/gnss_legs.csv'), '--variation', '4.5E', '--json']));
     await page.waitForFunction((b) => Math.abs(Number(document.querySelector('#gnss-B').dataset.value) - b) < 1e-6, expected.coefficients.B);
     for (const k of ['A', 'B', 'C', 'D', 'E']) near(`GNSS ${k}`, await page.getAttribute(`#gnss-${k}`, 'data-value'), expected.coefficients[k], 1e-6);
