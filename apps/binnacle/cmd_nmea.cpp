@@ -298,16 +298,12 @@ int run_nmea(NmeaCliOptions& o) {
 
     try {
         nmea::read_source(spec, so, sstats, [&](const nmea::RawLine& raw) {
-            const nmea::TimestampedLine tl = nmea::split_timestamp(raw.text);
-            if (tl.header) return true;
-            const nmea::ParseResult r = nmea::parse_sentence(tl.sentence, parser_options);
-            pstats.count(r);
-            if (!r.ok()) return true;
-            const nmea::Sentence& s = r.sentence();
-            if (const auto* rmc = std::get_if<nmea::Rmc>(&s)) clock.observe(*rmc);
-            else if (const auto* zda = std::get_if<nmea::Zda>(&s)) clock.observe(*zda);
-            else if (const auto* gga = std::get_if<nmea::Gga>(&s)) clock.observe(*gga);
-            const std::optional<double> t = clock.time_of(tl, raw.received_s);
+            const nmea::TimedSentence ts = nmea::timed_sentence(raw.text, raw.received_s, clock, parser_options);
+            if (ts.header) return true;
+            pstats.count(ts.result);
+            if (!ts.result.ok()) return true;
+            const nmea::Sentence& s = ts.result.sentence();
+            const std::optional<double> t = ts.time_s;
             if (!t) {
                 ++untimed;
                 return true;

@@ -411,15 +411,10 @@ GnssLogLegs find_gnss_legs(const std::string& path, const GnssLogOptions& option
     nmea::read_source(spec, {}, stats, [&](const nmea::RawLine& raw) {
         ++line;
         finder.count_line();
-        const nmea::TimestampedLine tl = nmea::split_timestamp(raw.text);
-        if (tl.header) return true;
-        const nmea::ParseResult r = nmea::parse_sentence(tl.sentence);
-        if (!r.ok()) return true;
-        const nmea::Sentence& s = r.sentence();
-        if (const auto* rmc = std::get_if<nmea::Rmc>(&s)) clock.observe(*rmc);
-        else if (const auto* zda = std::get_if<nmea::Zda>(&s)) clock.observe(*zda);
-        else if (const auto* gga = std::get_if<nmea::Gga>(&s)) clock.observe(*gga);
-        const std::optional<double> t = clock.time_of(tl, raw.received_s);
+        const nmea::TimedSentence ts = nmea::timed_sentence(raw.text, raw.received_s, clock);
+        if (!ts.result.ok()) return true;
+        const nmea::Sentence& s = ts.result.sentence();
+        const std::optional<double> t = ts.time_s;
         if (!t) {
             finder.count_untimed();
             return true;

@@ -690,4 +690,22 @@ void read_source(const SourceSpec& source, const SourceOptions& options, SourceS
     }
 }
 
+TimedSentence timed_sentence(std::string_view line, std::optional<double> received_s, LogClock& clock,
+                             const ParserOptions& parser) noexcept {
+    TimedSentence out;
+    const TimestampedLine tl = split_timestamp(line);
+    if (tl.header) {
+        out.header = true;
+        return out;
+    }
+    out.result = parse_sentence(tl.sentence, parser);
+    if (!out.result.ok()) return out;
+    const Sentence& s = out.result.sentence();
+    if (const auto* rmc = std::get_if<Rmc>(&s)) clock.observe(*rmc);
+    else if (const auto* zda = std::get_if<Zda>(&s)) clock.observe(*zda);
+    else if (const auto* gga = std::get_if<Gga>(&s)) clock.observe(*gga);
+    out.time_s = clock.time_of(tl, received_s);
+    return out;
+}
+
 }  // namespace binnacle::nmea

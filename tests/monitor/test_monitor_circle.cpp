@@ -60,15 +60,8 @@ const SimulatedSwing& simulated_swing() {
 void feed_lines(DeviationMonitor& m, const std::vector<std::string>& lines) {
     nmea::LogClock clock;
     for (const std::string& text : lines) {
-        const nmea::TimestampedLine tl = nmea::split_timestamp(text);
-        if (tl.header) continue;
-        const nmea::ParseResult r = nmea::parse_sentence(tl.sentence);
-        if (!r.ok()) continue;
-        const nmea::Sentence& s = r.sentence();
-        if (const auto* rmc = std::get_if<nmea::Rmc>(&s)) clock.observe(*rmc);
-        else if (const auto* zda = std::get_if<nmea::Zda>(&s)) clock.observe(*zda);
-        else if (const auto* gga = std::get_if<nmea::Gga>(&s)) clock.observe(*gga);
-        if (const std::optional<double> t = clock.time_of(tl, std::nullopt)) m.feed(*t, s);
+        const nmea::TimedSentence ts = nmea::timed_sentence(text, std::nullopt, clock);
+        if (ts.time_s) m.feed(*ts.time_s, ts.result.sentence());
     }
     m.flush();
 }
@@ -304,15 +297,10 @@ TEST(MonitorCircle, StreamingLegsAreFinishsLegs) {
     long line = 0;
     for (const std::string& text : sim.lines) {
         ++line;
-        const nmea::TimestampedLine tl = nmea::split_timestamp(text);
-        const nmea::ParseResult r = nmea::parse_sentence(tl.sentence);
-        if (!r.ok()) continue;
-        const nmea::Sentence& s = r.sentence();
-        if (const auto* rmc = std::get_if<nmea::Rmc>(&s)) clock.observe(*rmc);
-        else if (const auto* zda = std::get_if<nmea::Zda>(&s)) clock.observe(*zda);
-        else if (const auto* gga = std::get_if<nmea::Gga>(&s)) clock.observe(*gga);
-        const std::optional<double> t = clock.time_of(tl, std::nullopt);
-        if (!t) continue;
+        const nmea::TimedSentence ts = nmea::timed_sentence(text, std::nullopt, clock);
+        if (!ts.time_s) continue;
+        const nmea::Sentence& s = ts.result.sentence();
+        const std::optional<double> t = ts.time_s;
         batch.feed(*t, s, line);
         streamed.feed(*t, s, line);
         if (streamed.has_legs())

@@ -4,6 +4,7 @@
 // through the water, A–E ± their standard errors, each leg's true heading and residual) and drawn by
 // `binnacle plot gnss` (docs/workbench.md, docs/gnss-swing.md).
 import {
+  renumberRows,
   $, fill, h, apiPost, apiSvg, showPicture, say, debounce, csvField, csvSplit, textOf, offers,
   fmtCourse, fmtDev, fmtCoef, fmtDeg, fmtNum,
 } from './util.js';
@@ -71,18 +72,7 @@ function addRow(v) {
 }
 
 function renumber() {
-  rows().forEach((tr, k) => {
-    const i = k + 1;
-    tr.dataset.row = String(i);
-    tr.cells[0].textContent = String(i);
-    for (const el of tr.querySelectorAll('input')) {
-      const name = el.id.replace(/^gnss-([a-z]+)-\d+$/, '$1');
-      el.id = `gnss-${name}-${i}`;
-      el.dataset.testid = el.id;
-      el.setAttribute('aria-label', el.getAttribute('aria-label').replace(/leg \d+$/, `leg ${i}`));
-    }
-    for (const td of tr.querySelectorAll('td[data-testid]')) td.dataset.testid = td.dataset.testid.replace(/\d+$/, String(i));
-  });
+  renumberRows(rows(), 'gnss', 'leg');
 }
 
 function rowValues(tr) {

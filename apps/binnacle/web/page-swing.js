@@ -1,6 +1,7 @@
 // Swing: enter a full swing (8 or 24 headings), see A–E, λ, σ, residuals, the table and the pictures live,
 // and save it to the record as the selected compass's full adjustment.
 import {
+  renumberRows,
   $, fill, fmtText, h, apiPost, apiSvg, showPicture, say, debounce, csvField, textOf, numberOf, today,
   fmtCourse, fmtDev, fmtCoef, fmtDeg, fmtNum, csvSplit,
 } from './util.js';
@@ -112,18 +113,7 @@ function addRow(v) {
 }
 
 function renumber() {
-  rows().forEach((tr, k) => {
-    const i = k + 1;
-    tr.dataset.row = String(i);
-    tr.cells[0].textContent = String(i);
-    for (const el of tr.querySelectorAll('input')) {
-      const name = el.id.replace(/^swing-([a-z]+)-\d+$/, '$1');
-      el.id = `swing-${name}-${i}`;
-      el.dataset.testid = el.id;
-      el.setAttribute('aria-label', el.getAttribute('aria-label').replace(/row \d+$/, `row ${i}`));
-    }
-    for (const td of tr.querySelectorAll('td[data-testid]')) td.dataset.testid = td.dataset.testid.replace(/\d+$/, String(i));
-  });
+  renumberRows(rows(), 'swing', 'row');
 }
 
 function rowValues(tr) {

@@ -333,3 +333,24 @@ export function csvSplit(line) {
   out.push(cur);
   return out.map((f) => f.trim());
 }
+
+/**
+ * Numbers a table's rows 1, 2, … after one was removed: the first cell, the row's data-row, each input's id
+ * (`${prefix}-NAME-i`, also its data-testid) and aria-label (ending "`word` i"), the cells' data-testid.
+ */
+export function renumberRows(rows, prefix, word) {
+  const idPattern = new RegExp(`^${prefix}-([a-z]+)-\\d+$`);
+  const labelPattern = new RegExp(`${word} \\d+$`);
+  rows.forEach((tr, k) => {
+    const i = k + 1;
+    tr.dataset.row = String(i);
+    tr.cells[0].textContent = String(i);
+    for (const el of tr.querySelectorAll('input')) {
+      const name = el.id.replace(idPattern, '$1');
+      el.id = `${prefix}-${name}-${i}`;
+      el.dataset.testid = el.id;
+      el.setAttribute('aria-label', el.getAttribute('aria-label').replace(labelPattern, `${word} ${i}`));
+    }
+    for (const td of tr.querySelectorAll('td[data-testid]')) td.dataset.testid = td.dataset.testid.replace(/\d+$/, String(i));
+  });
+}

@@ -38,6 +38,8 @@
 #include <string>
 #include <string_view>
 
+#include "binnacle/nmea/nmea.hpp"
+
 namespace binnacle::nmea {
 
 /// Where the lines come from: "-" (standard input), a path (plain or gzip, told by its first bytes),
@@ -145,6 +147,19 @@ private:
     std::optional<double> gnss_time_;
     std::optional<double> day_start_s_;  ///< 00:00 UTC of the last date seen (Unix seconds)
 };
+
+/// One logged line made a sentence with its time, as `binnacle nmea` reads every source: the logger's time
+/// stamp split off (split_timestamp; a VDR header line is no sentence), the sentence parsed, the clock told of
+/// every RMC, ZDA and GGA before the line is timed by it (LogClock::time_of). `result` is the parse (its
+/// sentence refers to `line`'s text: use it before the line goes); `time_s` is empty for a header, a refused
+/// line, and a sentence before the log's first time.
+struct TimedSentence {
+    ParseResult result = ParseResult(Reason::empty);
+    std::optional<double> time_s;
+    bool header = false;
+};
+TimedSentence timed_sentence(std::string_view line, std::optional<double> received_s, LogClock& clock,
+                             const ParserOptions& parser = {}) noexcept;
 
 /// Seconds since the Unix epoch of a UTC calendar date and time (proleptic Gregorian), exact for whole
 /// seconds: calendar::unix_seconds (core/calendar.hpp), month 1–12, day 1–31.
