@@ -3,7 +3,7 @@
 // The input is a swing file. The reader returns observations or throws InputError; what it returns has a
 // course in [0, 360), a finite deviation within ±180°, an H_k/H in (0, 10] and a standard error in (0, 30]
 // when present, a line number within the file, at most swing_csv_max_rows observations. The written form
-// (write_swing_csv) reads back to the same observations (to the last bit; within 1e-20 below 1e-4, as the
+// (write_swing_csv) reads back to the same observations (to the last bit: exact_decimal, as the
 // writer promises); appending an observation to the file
 // (append_to_swing_csv) gives a file that reads with one more, or refuses with an InputError, the very
 // text it would be refused with when it is not a swing file.
@@ -37,11 +37,7 @@ void check(const Observation& o, std::size_t lines) {
     BINNACLE_FUZZ_REQUIRE(o.line >= 2 && static_cast<std::size_t>(o.line) <= lines);
 }
 
-/// The same value as the writer promises it: to the last bit, or within 1e-20 for a value below 1e-4 (written
-/// fixed to 20 decimals, swing_csv.hpp).
-bool same(double a, double b) {
-    return a == b || (std::fabs(a) < 1e-4 && std::fabs(a - b) <= 1e-20);
-}
+bool same(double a, double b) { return a == b; }  // the writer promises the last bit (exact_decimal)
 
 bool same(const Observation& a, const Observation& b) {
     return same(a.compass_course_deg, b.compass_course_deg) && same(a.deviation_deg, b.deviation_deg) &&
