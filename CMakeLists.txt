@@ -43,6 +43,14 @@ configure_file(src/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/binnacle
 
 add_subdirectory(src)
 
+# The commit `binnacle --version` names, written at every build (only rewritten when it changes).
+set(BINNACLE_COMMIT "" CACHE STRING "the commit to name in binnacle --version when the source has no .git (a tarball)")
+add_custom_target(binnacle_build_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DCOMMIT=${BINNACLE_COMMIT}
+          -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/generated/build_commit.cpp -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/build_commit.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/build_commit.cpp
+  COMMENT "" VERBATIM)
+
 # The program: two executables from one set of command files (apps/binnacle/command_table.hpp).
 # binnacle (target binnacle_cli) carries every command but card and serve and links neither cairo nor
 # cpp-httplib, so it starts in a few milliseconds; binnacle-full (binnacle_cli_full) carries every command,
@@ -84,8 +92,10 @@ add_library(binnacle_cli_heavy OBJECT
   ${CMAKE_CURRENT_BINARY_DIR}/generated/web_assets.cpp
 )
 target_link_libraries(binnacle_cli_heavy PRIVATE PkgConfig::HTTPLIB)
-add_executable(binnacle_cli apps/binnacle/command_table.cpp)
-add_executable(binnacle_cli_full apps/binnacle/command_table.cpp)
+add_executable(binnacle_cli apps/binnacle/command_table.cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/build_commit.cpp)
+add_executable(binnacle_cli_full apps/binnacle/command_table.cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/build_commit.cpp)
+add_dependencies(binnacle_cli binnacle_build_commit)
+add_dependencies(binnacle_cli_full binnacle_build_commit)
 target_compile_definitions(binnacle_cli_full PRIVATE BINNACLE_FULL_PROGRAM)
 set_target_properties(binnacle_cli PROPERTIES OUTPUT_NAME binnacle)
 set_target_properties(binnacle_cli_full PROPERTIES OUTPUT_NAME binnacle-full)
@@ -119,6 +129,9 @@ set_target_properties(binnacle_cli_common binnacle_cli_heavy PROPERTIES UNITY_BU
 # Only the libraries a program uses are recorded as its dependencies (binnacle needs no cairo).
 target_link_options(binnacle_cli PRIVATE -Wl,--as-needed)
 target_link_options(binnacle_cli_full PRIVATE -Wl,--as-needed)
+# Hardened like a Debian package (lintian's hardening checks): relocations read-only and bound at start-up.
+target_link_options(binnacle_cli PRIVATE -Wl,-z,relro -Wl,-z,now)
+target_link_options(binnacle_cli_full PRIVATE -Wl,-z,relro -Wl,-z,now)
 
 # The workbench's pages (apps/binnacle/web/) are compiled into the binary, so `binnacle serve` needs no
 # install tree and fetches nothing: cmake/embed_web.cmake writes them as byte arrays.
@@ -145,20 +158,29 @@ endif()
 
 # Install: the program, the WMM data it reads, and the library as a CMake package (find_package(binnacle)
 # gives binnacle::core … binnacle::render and binnacle::binnacle; tests/install builds a consumer with it).
+# Two components, the two Debian packages of cmake/debian_package.cmake: runtime (binnacle: the program, its
+# data, man pages, completion, the monitor's service, the workbench's desktop entry) and dev (binnacle-dev:
+# the static libraries, headers and the CMake package). The presets configure CMAKE_INSTALL_PREFIX=/usr,
+# where the package puts it; files outside the prefix (/etc, /lib/systemd) go where Debian wants them for
+# /usr and under the prefix for any other (DESTDIR=… cmake --install … stages them all).
 include(CMakePackageConfigHelpers)
-install(TARGETS binnacle_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS binnacle_cli_full RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/binnacle)
-install(DIRECTORY data/wmm/ DESTINATION ${CMAKE_INSTALL_DATADIR}/binnacle/wmm
+install(TARGETS binnacle_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
+install(TARGETS binnacle_cli_full RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/binnacle COMPONENT runtime)
+install(DIRECTORY data/wmm/ DESTINATION ${CMAKE_INSTALL_DATADIR}/binnacle/wmm COMPONENT runtime
   FILES_MATCHING PATTERN "*.wmm" PATTERN "*.wmm.cof" PATTERN "README.md")
 get_property(binnacle_subsystem_targets GLOBAL PROPERTY BINNACLE_SUBSYSTEMS)
 install(TARGETS ${binnacle_subsystem_targets} binnacle EXPORT binnacleTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY include/binnacle DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/binnacle/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/binnacle)
-install(EXPORT binnacleTargets NAMESPACE binnacle:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/binnacle)
+install(DIRECTORY include/binnacle DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT dev)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/binnacle/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/binnacle
+  COMPONENT dev)
+install(EXPORT binnacleTargets NAMESPACE binnacle:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/binnacle COMPONENT dev)
 configure_package_config_file(cmake/binnacleConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/binnacleConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/binnacle)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/binnacleConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/binnacleConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/binnacleConfigVersion.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/binnacle)
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/binnacle COMPONENT dev)
+
+# The Debian packages (scripts/package; docs/packaging.md).
+include(cmake/debian_package.cmake)

@@ -109,6 +109,12 @@ binnacle_subsystem(render
   SOURCES svg_plot.cpp pictures.cpp deviation_card.cpp card_text.cpp card_layout.cpp card_cairo.cpp card_svg.cpp
   DEPENDS core single_course record
   LINK PRIVATE PkgConfig::CAIRO PkgConfig::FONTCONFIG)
+# Two unity batches, the pictures and the card: `binnacle` (plot) uses the pictures only, and a batch that
+# held both would bring the card's cairo code, and so cairo with X11, into the program that must not link it.
+set_target_properties(binnacle_render PROPERTIES UNITY_BUILD_MODE GROUP)
+set_source_files_properties(render/svg_plot.cpp render/pictures.cpp PROPERTIES UNITY_GROUP pictures)
+set_source_files_properties(render/deviation_card.cpp render/card_text.cpp render/card_layout.cpp render/card_cairo.cpp
+  render/card_svg.cpp PROPERTIES UNITY_GROUP card)
 
 # Everything, for the CLI, the tests and the benchmarks.
 add_library(binnacle INTERFACE)

@@ -21,6 +21,7 @@
 
 #include "binnacle/core/text.hpp"
 #include "binnacle/record/record.hpp"
+#include "binnacle/system/process.hpp"
 #include "binnacle/version.hpp"
 #include "commands.hpp"
 #include "web_assets.hpp"
@@ -36,6 +37,7 @@ struct ServeOptions {
     double timeout_s = 60;
     int jobs = 4;
     bool quiet = false;
+    bool open = false;
 };
 
 /// 127.0.0.0/8, ::1 and "localhost": reachable from this machine only.
@@ -253,14 +255,34 @@ int run_serve(const ServeOptions& o) {
                      "binnacle serve: WARNING: you trust; --bind 127.0.0.1 (the default) keeps it on this machine.\n",
                      o.bind.c_str(), port, db.c_str());
     }
-    std::fprintf(stderr, "binnacle serve: listening on http://%s:%d/ (record %s); Ctrl-C stops\n",
-                 url_host(o.bind).c_str(), port, db.c_str());
+    const std::string url = fmt::format("http://{}:{}/", url_host(o.bind), port);
+    std::fprintf(stderr, "binnacle serve: listening on %s (record %s); Ctrl-C stops\n", url.c_str(), db.c_str());
+    // --open (the desktop entry): the user's browser at the page, through xdg-open, which is left to run.
+    int opener = -1;
+    if (o.open) {
+        const std::string browser_host = o.bind == "0.0.0.0" || o.bind == "::" ? "127.0.0.1" : url_host(o.bind);
+        const std::string page = fmt::format("http://{}:{}/", browser_host, port);
+        if (const auto xdg_open = binnacle::system::find_program("xdg-open")) {
+            try {
+                opener = binnacle::system::start_detached({*xdg_open, page});
+                std::fprintf(stderr, "binnacle serve: opening %s in the browser (%s)\n", page.c_str(), xdg_open->c_str());
+            } catch (const std::exception& e) {
+                std::fprintf(stderr, "binnacle serve: --open: %s; open %s in a browser\n", e.what(), page.c_str());
+            }
+        } else {
+            std::fprintf(stderr,
+                         "binnacle serve: --open: no xdg-open on PATH (Debian: apt-get install xdg-utils); open %s "
+                         "in a browser\n",
+                         page.c_str());
+        }
+    }
     std::fflush(stderr);
 
     std::atomic<bool> done{false};
     std::thread watcher([&] {
         const timespec tick{0, 200'000'000};
         while (!done.load()) {
+            if (opener > 0 && binnacle::system::reap_if_ended(opener)) opener = -1;
             const int sig = ::sigtimedwait(&stop_signals, nullptr, &tick);
             if (sig == SIGINT || sig == SIGTERM) {
                 std::fprintf(stderr, "binnacle serve: %s: stopping\n", sig == SIGINT ? "interrupt" : "terminate");
@@ -289,8 +311,10 @@ Runner add_serve(CLI::App& app) {
         ->check(finite_range(1.0, 3600.0));
     cmd->add_option("--jobs", o->jobs, "commands run at once (default 4)")->check(CLI::Range(1, 64));
     cmd->add_flag("--quiet", o->quiet, "no access log on standard error");
+    cmd->add_flag("--open", o->open, "once listening, open the page in the desktop's browser (xdg-open)");
     describe(*cmd,
              "  binnacle serve                       # then open http://127.0.0.1:8080/ in a browser\n"
+             "  binnacle serve --port 0 --open       # any free port, the browser opened at it (the desktop entry)\n"
              "  binnacle serve --port 8090 --db ~/ship/mv-example.db\n"
              "  binnacle serve --port 0              # any free port; the address is printed\n"
              "The pages and the JSON API (docs/workbench.md) run the same commands as this CLI. Ctrl-C (SIGINT) or\n"

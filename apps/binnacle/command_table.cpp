@@ -54,7 +54,10 @@ int exec_full_program(char** argv) {
     namespace fs = std::filesystem;
     std::error_code ec;
     const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-    fs::path full = self.parent_path() / "binnacle-full";  // the build tree, or an install moved as a whole
+    // Beside it (the build tree), then <prefix>/libexec/binnacle of the tree it is installed in (the
+    // package's /usr, or an install moved or unpacked as a whole), then where the build said it would be.
+    fs::path full = self.parent_path() / "binnacle-full";
+    if (ec || !fs::exists(full, ec)) full = self.parent_path().parent_path() / "libexec" / "binnacle" / "binnacle-full";
     if (ec || !fs::exists(full, ec)) full = fs::path(BINNACLE_LIBEXEC_DIR) / "binnacle-full";
     if (!self.empty()) ::setenv("BINNACLE_PROGRAM", self.c_str(), 1);
     ::execv(full.c_str(), argv);

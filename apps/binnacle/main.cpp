@@ -10,7 +10,7 @@
 
 #include "binnacle/core/error.hpp"
 #include "binnacle/core/text.hpp"
-#include "binnacle/version.hpp"
+#include "build_commit.hpp"
 #include "command_table.hpp"
 #include "commands.hpp"
 
@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
     using namespace binnacle::cli;
     // `binnacle --version` alone is answered before any CLI11 object is made (a seventh of its start-up
     // instructions: docs/performance.md); the text is the one set_version_flag() prints below.
-    const std::string version_text = std::string("binnacle ") + binnacle::version_string;
+    const std::string version_text = binnacle::cli::version_text();
     if (argc == 2 && std::string_view(argv[1]) == "--version") {
         std::cout << version_text << std::endl;
         return std::cout ? exit_ok : exit_failure;

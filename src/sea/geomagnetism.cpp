@@ -150,7 +150,16 @@ std::string GeomagneticModel::default_data_dir() {
     if (const char* p = std::getenv("BINNACLE_DATA"); p && *p) return p;
     namespace fs = std::filesystem;
     std::error_code ec;
-    const fs::path source = fs::path(BINNACLE_SOURCE_DATA_DIR) / "wmm";
+    // An installed tree, wherever it was put (/usr, /opt/binnacle, a package unpacked into a directory):
+    // the data beside the program, <prefix>/share/binnacle/wmm, found from <prefix>/bin/binnacle or from
+    // <prefix>/libexec/binnacle/binnacle-full.
+    if (const fs::path self = fs::read_symlink("/proc/self/exe", ec); !ec && !self.empty()) {
+        for (const fs::path& up : {self.parent_path().parent_path(), self.parent_path().parent_path().parent_path()}) {
+            const fs::path beside = up / "share" / "binnacle" / "wmm";
+            if (fs::is_regular_file(beside / "wmm2025.wmm", ec)) return beside.string();
+        }
+    }
+    const fs::path source = fs::path(BINNACLE_SOURCE_DATA_DIR) / "wmm";  // a build tree
     if (fs::is_directory(source, ec)) return source.string();
     return (fs::path(BINNACLE_INSTALL_DATA_DIR) / "wmm").string();
 }

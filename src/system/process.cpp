@@ -10,6 +10,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <filesystem>
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
@@ -253,6 +255,55 @@ ProcessResult ChildProcess::wait(std::chrono::milliseconds timeout) {
 ProcessResult run_process(const std::vector<std::string>& argv, const ProcessOptions& options) {
     ChildProcess child(argv, options);
     return child.wait();
+}
+
+int start_detached(const std::vector<std::string>& argv) {
+    if (argv.empty()) throw std::runtime_error("start_detached: no program");
+    SpawnActions act;
+    posix_spawn_file_actions_addopen(&act.a, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&act.a, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&act.a, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+    SpawnAttr attr;
+    sigset_t none, defaults;
+    sigemptyset(&none);
+    sigemptyset(&defaults);
+    sigaddset(&defaults, SIGPIPE);
+    sigaddset(&defaults, SIGINT);
+    sigaddset(&defaults, SIGTERM);
+    posix_spawnattr_setsigmask(&attr.a, &none);
+    posix_spawnattr_setsigdefault(&attr.a, &defaults);
+    posix_spawnattr_setflags(&attr.a, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSID);
+    std::vector<char*> args;
+    args.reserve(argv.size() + 1);
+    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    pid_t pid = -1;
+    const int rc = ::posix_spawn(&pid, argv[0].c_str(), &act.a, &attr.a, args.data(), environ);
+    if (rc != 0) throw std::runtime_error("cannot start " + argv[0] + ": " + std::strerror(rc));
+    return static_cast<int>(pid);
+}
+
+bool reap_if_ended(int pid) {
+    int status = 0;
+    const pid_t r = ::waitpid(static_cast<pid_t>(pid), &status, WNOHANG);
+    return r == pid || (r < 0 && errno == ECHILD);
+}
+
+std::optional<std::string> find_program(const std::string& name) {
+    if (name.empty() || name.find('/') != std::string::npos) return std::nullopt;
+    const char* path = std::getenv("PATH");
+    const std::string dirs = path != nullptr && *path != '\0' ? path : "/usr/bin:/bin";
+    std::size_t from = 0;
+    while (from <= dirs.size()) {
+        const std::size_t colon = std::min(dirs.find(':', from), dirs.size());
+        const std::string dir = dirs.substr(from, colon - from);
+        const std::filesystem::path candidate = std::filesystem::path(dir.empty() ? "." : dir) / name;
+        std::error_code ec;
+        if (std::filesystem::is_regular_file(candidate, ec) && ::access(candidate.c_str(), X_OK) == 0)
+            return candidate.string();
+        from = colon + 1;
+    }
+    return std::nullopt;
 }
 
 }  // namespace binnacle::system

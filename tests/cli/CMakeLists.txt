@@ -4,5 +4,6 @@
 binnacle_test_suite(binnacle_cli_tests LABELS cli
   SOURCES test_cli.cpp test_cli_analyze.cpp test_cli_table.cpp test_cli_help_defaults.cpp
           test_cli_gnss.cpp)
+target_compile_definitions(binnacle_cli_tests PRIVATE BINNACLE_PROJECT_VERSION="${PROJECT_VERSION}")
 binnacle_test_suite(binnacle_cli_hostile_tests LABELS cli sanitize TIMEOUT 600
   SOURCES test_cli_hostile.cpp)

@@ -99,6 +99,14 @@ TEST_F(Cli, Version) {
     EXPECT_EQ(r.exit_code, 0) << r.describe();
     EXPECT_EQ(r.out.rfind("binnacle ", 0), 0u) << r.describe();
     EXPECT_EQ(count_lines(r.out), 1u) << r.describe();
+    // The version of CMakeLists.txt's project(VERSION), and the commit it was built from.
+    const std::regex form(R"(binnacle (\d+\.\d+\.\d+) \(commit ([0-9a-f]{12}(-dirty)?|unknown)\)\n)");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_match(r.out, m, form)) << r.describe();
+    EXPECT_EQ(m[1].str(), BINNACLE_PROJECT_VERSION) << r.describe();
+    // The long form (through CLI11, with other arguments parsed) says the same.
+    const RunResult full = bn({"--version", "--help"});
+    EXPECT_EQ(full.out.find("binnacle " BINNACLE_PROJECT_VERSION " (commit "), 0u) << full.describe();
 }
 
 TEST_F(Cli, UnknownOptionIsExit2) {

@@ -8,6 +8,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -218,6 +219,59 @@ TEST(Process, DestroyingARunningChildKillsAndReapsIt) {
         EXPECT_EQ(::kill(pid, 0), 0);
     }
     EXPECT_NE(::kill(pid, 0), 0) << "the child is gone, reaped (no zombie)";
+}
+
+TEST(Process, ADetachedChildRunsInItsOwnSessionAndIsReapedWithoutBlocking) {
+    const fs::path dir = fs::temp_directory_path() / ("binnacle-detached-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const fs::path mark = dir / "session";
+    // The child writes its session id and its parent's session id, then waits to be let go.
+    const fs::path go = dir / "go";
+    const int pid = binnacle::system::start_detached(
+        {"/bin/sh", "-c",
+         "ps -o sid= -p $$ > '" + mark.string() + ".tmp' && mv '" + mark.string() + ".tmp' '" + mark.string() +
+             "'; while [ ! -e '" + go.string() + "' ]; do sleep 0.02; done"});
+    ASSERT_GT(pid, 0);
+    const auto deadline = std::chrono::steady_clock::now() + 10s;
+    while (!fs::exists(mark) && std::chrono::steady_clock::now() < deadline) ::usleep(10'000);
+    ASSERT_TRUE(fs::exists(mark)) << "the detached child never ran";
+    std::ifstream in(mark);
+    long sid = 0;
+    in >> sid;
+    EXPECT_EQ(sid, pid) << "a session of its own: its session id is its process id";
+    EXPECT_NE(sid, static_cast<long>(::getsid(0)));
+    EXPECT_FALSE(binnacle::system::reap_if_ended(pid)) << "still running: not reaped, and the call did not block";
+    std::ofstream(go.string()).put('x');
+    bool ended = false;
+    while (!(ended = binnacle::system::reap_if_ended(pid)) && std::chrono::steady_clock::now() < deadline) ::usleep(10'000);
+    EXPECT_TRUE(ended);
+    EXPECT_NE(::kill(pid, 0), 0) << "reaped: no zombie left";
+    EXPECT_THROW(binnacle::system::start_detached({"/no/such/program"}), std::runtime_error);
+    fs::remove_all(dir);
+}
+
+TEST(Process, FindProgramSearchesPathLikeAShell) {
+    const auto sh_path = binnacle::system::find_program("sh");
+    ASSERT_TRUE(sh_path.has_value());
+    EXPECT_TRUE(fs::equivalent(*sh_path, "/bin/sh") || fs::equivalent(*sh_path, "/usr/bin/sh")) << *sh_path;
+    EXPECT_FALSE(binnacle::system::find_program("binnacle-no-such-program-here").has_value());
+    EXPECT_FALSE(binnacle::system::find_program("").has_value());
+    EXPECT_FALSE(binnacle::system::find_program("bin/sh").has_value()) << "a name with a slash is not searched";
+    // A directory on $PATH holding a non-executable file of that name is passed over.
+    const fs::path dir = fs::temp_directory_path() / ("binnacle-path-" + std::to_string(::getpid()));
+    fs::create_directories(dir / "a");
+    fs::create_directories(dir / "b");
+    std::ofstream(dir / "a" / "tool") << "#!/bin/sh\n";
+    std::ofstream(dir / "b" / "tool") << "#!/bin/sh\n";
+    fs::permissions(dir / "b" / "tool", fs::perms::owner_all);
+    const char* old = std::getenv("PATH");
+    const std::string saved = old != nullptr ? old : "";
+    ::setenv("PATH", (dir / "a").string().append(":").append((dir / "b").string()).c_str(), 1);
+    const auto found = binnacle::system::find_program("tool");
+    ::setenv("PATH", saved.c_str(), 1);
+    ASSERT_TRUE(found.has_value());
+    EXPECT_EQ(*found, (dir / "b" / "tool").string());
+    fs::remove_all(dir);
 }
 
 }  // namespace

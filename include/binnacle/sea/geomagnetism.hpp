@@ -35,8 +35,10 @@ public:
 
     /// WMM2025 from default_data_dir().
     static GeomagneticModel wmm2025();
-    /// $BINNACLE_DATA if set (the directory holding the .wmm files), else <source>/data/wmm when it
-    /// exists (a build tree), else <prefix>/share/binnacle/wmm.
+    /// $BINNACLE_DATA if set (the directory holding the .wmm files); else share/binnacle/wmm of the
+    /// installed tree the running program belongs to (<prefix>/bin/… or <prefix>/libexec/binnacle/…, so an
+    /// install moved as a whole or unpacked into another root still finds its data); else
+    /// <source>/data/wmm when it exists (a build tree); else <configured prefix>/share/binnacle/wmm.
     static std::string default_data_dir();
 
     /// The elements at geodetic latitude/longitude (degrees, WGS84), height above the ellipsoid (m) and a

@@ -101,4 +101,18 @@ private:
 /// Runs the program to its end (ChildProcess, then wait()).
 ProcessResult run_process(const std::vector<std::string>& argv, const ProcessOptions& options = {});
 
+/// Starts `argv[0]` (a path) with `argv` and does not wait for it: a program meant to outlive the moment
+/// (the browser `binnacle serve --open` asks xdg-open for). It runs in a session of its own, standard
+/// input, output and error on /dev/null, with the same clean signal state as ChildProcess. Returns its
+/// process id, which the caller reaps with reap_if_ended(). Throws std::runtime_error "cannot start
+/// PROGRAM: REASON".
+int start_detached(const std::vector<std::string>& argv);
+
+/// Whether the child `pid` (from start_detached) has ended; reaps it when it has. Never blocks.
+bool reap_if_ended(int pid);
+
+/// The program `name` found on $PATH as a shell would (the first executable regular file), or nullopt.
+/// The runner itself never searches $PATH: a caller that wants a user's program (xdg-open) asks here.
+std::optional<std::string> find_program(const std::string& name);
+
 }  // namespace binnacle::system
