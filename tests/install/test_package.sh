@@ -95,6 +95,7 @@ ok "binnacle analyze examples/swing.csv"
 
 db=$home/record.db
 run binnacle vessel add --db "$db" --name "Example" --imo 9074729 > /dev/null || fail "binnacle vessel add"
+run binnacle compass add --db "$db" --vessel 9074729 --role standard > /dev/null || fail "binnacle compass add"
 run binnacle swing record "$src/examples/swing.csv" --db "$db" --vessel 9074729 --date 2026-11-28 > /dev/null ||
   fail "binnacle swing record"
 run binnacle card --db "$db" --vessel 9074729 --date 2026-12-01 -o "$tmp/card.pdf" || fail "binnacle card (runs binnacle-full)"
