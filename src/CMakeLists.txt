@@ -89,11 +89,12 @@ binnacle_subsystem(nmea_io
   LINK PRIVATE ZLIB::ZLIB Threads::Threads)
 
 # The deviation monitor on the NMEA feed: steady windows, the recursive estimate, alarms, the report; the legs
-# of a GNSS swing found in a log (it reads the log through nmea_io), streamed to the monitor without a gyro (circle.cpp).
+# of a GNSS swing found in a log (it reads the log through nmea_io), streamed to the monitor without a gyro (circle.cpp);
+# the state file a restarted monitor resumes from (state.cpp: appended durably, compacted atomically through system).
 binnacle_subsystem(monitor
   SOURCES monitor.cpp pairing.cpp windows.cpp solver.cpp alarms.cpp report.cpp report_format.cpp actualization.cpp
-          variation.cpp gnss_log.cpp circle.cpp
-  DEPENDS core single_course sea nmea nmea_io record
+          variation.cpp gnss_log.cpp circle.cpp state.cpp
+  DEPENDS core system single_course sea nmea nmea_io record
   LINK PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen)
 
 # Simulations for teaching and verification: the simulated adjuster, the verification study, the voyage and

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -241,6 +242,20 @@ void DeviationMonitor::add_observation(const MonitorObservation& observation) {
     last_observation_ = o;
     (void)d;
     evaluate_alarms(o.time_s);
+}
+
+void DeviationMonitor::restore(const std::vector<MonitorObservation>& observations) {
+    if (counts_.sentences != 0 || counts_.observations != 0 || est_started_)
+        throw std::logic_error("DeviationMonitor::restore: the monitor has been fed already");
+    if (observations.empty()) return;
+    for (const MonitorObservation& o : observations) add_observation(o);
+    // What on_true() does at the first true heading: the pairs are the reference, no velocity circle.
+    true_heading_used_ = true;
+    circle_finder_.reset();
+    circle_legs_.clear();
+    circle_ = MonitorCircleStatus{};
+    last_time_ = observations.back().time_s;
+    have_time_ = true;
 }
 
 void DeviationMonitor::update_estimates(const MonitorObservation& o, double sin_kk, double cos_kk) {

@@ -338,6 +338,13 @@ public:
     void flush();
     /// An observation from elsewhere (a sun azimuth, a leading line): binned and estimated like a window's.
     void add_observation(const MonitorObservation& observation);
+    /// The observations of an earlier run of this monitor (its state file, state.hpp), oldest first, into a
+    /// fresh monitor (nothing fed or added yet; std::logic_error otherwise): each added as when its window
+    /// closed, so the estimates, bins, alarms and events are what the earlier run had after them (the
+    /// counts' `observations` includes them). The feed is then taken as having a true heading (observations
+    /// come from pairs: no velocity circle), and its clock as standing at the newest observation's time (a
+    /// sentence before it is out of order). InputError as add_observation.
+    void restore(const std::vector<MonitorObservation>& observations);
 
     MonitorReport report() const;
     const MonitorCounts& counts() const noexcept { return counts_; }
