@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -29,6 +30,7 @@
 #include "binnacle/sea/heading_reference.hpp"
 #include "binnacle/core/model.hpp"
 #include "binnacle/monitor/monitor.hpp"
+#include "binnacle/monitor/state.hpp"
 #include "binnacle/monitor/variation.hpp"
 #include "binnacle/nmea/nmea.hpp"
 #include "binnacle/nmea_io/nmea_source.hpp"
@@ -64,6 +66,7 @@ struct NmeaCliOptions {
     double circle_window_min = 180;
     std::string output, output_format = "nmea", output_talker = "HC";
     std::string observations;
+    std::string state;
     double report_every_s = 0;
     double duration_s = 0, idle_timeout_s = 0;
     bool strict_length = false;
@@ -255,13 +258,31 @@ int run_nmea(NmeaCliOptions& o) {
     const MonitorOptions mo = monitor_options(o);
     DeviationMonitor monitor(table, mo);
     HeadingOutputVariation variation(monitor.options());
+    // The state file: the observations of the last run resumed, each new one appended as it closes.
+    std::optional<MonitorStateResume> resumed;
+    if (!o.state.empty()) {
+        const double now = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+        resumed = resume_monitor_state(
+            o.state, rt ? monitor_state_identity(table, mo, rt->vessel, rt->compass, rt->adjustment) : monitor_state_identity(table, mo),
+            monitor, now);
+        std::cerr << monitor_state_notice(*resumed) << std::flush;
+    }
+    std::uint64_t state_seen = monitor.counts().observations;
+    auto append_state = [&] {
+        if (o.state.empty()) return;
+        const auto& kept = monitor.observations();
+        const std::uint64_t n = monitor.counts().observations;
+        for (std::uint64_t k = std::min<std::uint64_t>(n - state_seen, kept.size()); k > 0; --k)
+            append_monitor_state(o.state, kept[kept.size() - k]);
+        state_seen = n;
+    };
 
     std::unique_ptr<HeadingSink> sink;
     if (!o.output.empty()) sink = std::make_unique<HeadingSink>(o.output);
     const bool report_to_stderr = sink && sink->to_stdout();
     std::ostream& report_out = report_to_stderr ? std::cerr : std::cout;
     std::string observations_buffer;
-    std::size_t observations_seen = 0;
+    std::size_t observations_seen = monitor.counts().observations;  // the resumed ones are not this run's
 
     stop_requested.store(false);
     struct sigaction sa{};
@@ -334,6 +355,7 @@ int run_nmea(NmeaCliOptions& o) {
                     }
                 }
             }
+            if (monitor.counts().observations > state_seen) append_state();
             if (!o.observations.empty() && monitor.counts().observations > observations_seen) {
                 observations_seen = monitor.counts().observations;
                 if (const auto& last = monitor.observations(); !last.empty())
@@ -352,6 +374,7 @@ int run_nmea(NmeaCliOptions& o) {
     ::sigaction(SIGTERM, &old_term, nullptr);
     if (tty) std::fprintf(stderr, "\r%30s\r", "");
     monitor.flush();
+    append_state();  // the pair pending at the end may have closed a window
     const MonitorReport report = monitor.report();
 
     std::optional<std::int64_t> stored;
@@ -376,9 +399,11 @@ int run_nmea(NmeaCliOptions& o) {
         ordered_json j = ordered_json::parse(monitor_report_json(report));
         j["feed"] = feed_json(pstats, sstats, untimed, spec);
         if (stored) j["stored_actualization"] = *stored;
+        if (resumed) j["state"] = ordered_json::parse(monitor_state_json(*resumed));
         report_out << j.dump(2) << "\n";
     } else {
         report_out << monitor_report_text(report) << feed_text(pstats, sstats, untimed);
+        if (resumed) report_out << monitor_state_text(*resumed);
         if (stored) report_out << fmt::format("stored in the record as actualization {}\n", *stored);
         if (!store_note.empty()) report_out << store_note << "\n";
     }
@@ -456,6 +481,11 @@ Runner add_nmea(CLI::App& app) {
         ->capture_default_str();
     cmd->add_option("--output-talker", o->output_talker, "the talker of the sentences sent (and of the Signal K deltas' source)")->capture_default_str();
     cmd->add_option("--observations", o->observations, "write every steady observation to FILE as JSON Lines")->check(names_file());
+    cmd->add_option("--state", o->state,
+                    "keep the monitor's state in FILE (JSON Lines, each observation forced to disk as it closes) and "
+                    "resume from it: a restart after a crash or kill -9 keeps the observations of the last run; a "
+                    "state of another adjustment or table is moved aside to FILE.superseded-TIME")
+        ->check(names_file());
     cmd->add_option("--report-every", o->report_every_s, "also print the report every N seconds of feed time")
         ->check(finite_range(0, 1e7));
     cmd->add_option("--duration", o->duration_s, "streams (UDP, TCP, a pipe on standard input): stop after N seconds")->check(finite_range(0, 1e9));
@@ -469,6 +499,8 @@ Runner add_nmea(CLI::App& app) {
              "  binnacle nmea voyage.nmea --record ~/.local/share/binnacle/binnacle.db --json   # its one vessel\n"
              "  binnacle nmea bridge.nmea --coefficients 0.3,1.0,-1.1,1.3,0.4 --lambda 0.92 --strict-length   # 82 characters at most\n"
              "  binnacle nmea udp://:10110 --vessel 9074729 --output udp://192.168.1.255:10111 --report-every 600\n"
+             "  binnacle nmea udp://:10110 --vessel 9074729 --store --state /var/lib/binnacle/monitor-state.jsonl   "
+             "# resumes after a restart\n"
              "  binnacle simulate --nmea examples/voyage.json | binnacle nmea - --coefficients 0.3,1.0,-1.1,1.3,0.4 "
              "--lambda 0.92 --json\n"
              "  nc 192.168.1.10 10110 | binnacle nmea - --vessel 9074729 --output - --idle-timeout 30   # each line as it comes\n"

@@ -265,6 +265,19 @@ MonitorStateIdentity monitor_state_identity(const CompassTable& table, const Mon
     return id;
 }
 
+MonitorStateIdentity monitor_state_identity(const CompassTable& table, const MonitorOptions& options, const Vessel& vessel,
+                                            const Compass& compass, const Adjustment& adjustment) {
+    MonitorStateIdentity id = monitor_state_identity(table, options);
+    id.vessel_id = vessel.id;
+    id.vessel_name = vessel.name;
+    id.vessel_imo = vessel.imo;
+    id.compass_id = compass.id;
+    id.compass_name = compass.name;
+    id.adjustment_uid = adjustment.uid;
+    id.adjustment_date = adjustment.date;
+    return id;
+}
+
 namespace {
 
 std::string header_line(const MonitorStateIdentity& id, const std::string& created) {

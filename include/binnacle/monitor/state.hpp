@@ -32,6 +32,7 @@
 
 #include "binnacle/core/compass_table.hpp"
 #include "binnacle/monitor/monitor.hpp"
+#include "binnacle/record/record.hpp"
 
 namespace binnacle {
 
@@ -68,6 +69,9 @@ struct MonitorStateIdentity {
 /// The identity of a monitor run on `table` with `options` (gyro error, variation); the record's members
 /// are the caller's to fill.
 MonitorStateIdentity monitor_state_identity(const CompassTable& table, const MonitorOptions& options);
+/// The same for a table from the compass record: the vessel, the compass and the adjustment it came from.
+MonitorStateIdentity monitor_state_identity(const CompassTable& table, const MonitorOptions& options, const Vessel& vessel,
+                                            const Compass& compass, const Adjustment& adjustment);
 
 /// The header line (no newline) and one observation line (no newline), every number exact.
 std::string monitor_state_header(const MonitorStateIdentity& identity, double created_unix_s);
