@@ -439,7 +439,7 @@ void append_monitor_state(const std::string& path, const MonitorObservation& obs
 std::string monitor_state_notice(const MonitorStateResume& r) {
     std::string s;
     if (!r.moved_aside.empty())
-        s += fmt::format("binnacle nmea: the state in {} is not this monitor's ({}): moved aside to {}; starting fresh\n", r.path,
+        s += fmt::format("binnacle nmea: the state in {} is not this monitor's: {}; moved aside to {}, starting fresh\n", r.path,
                          r.moved_aside_because, r.moved_aside);
     if (r.torn_line)
         s += fmt::format("binnacle nmea: {}:{}: the last line was torn (the monitor was stopped while writing it): dropped\n",
