@@ -278,7 +278,7 @@ int run_nmea(NmeaCliOptions& o) {
     };
 
     std::unique_ptr<HeadingSink> sink;
-    if (!o.output.empty()) sink = std::make_unique<HeadingSink>(o.output);
+    if (!o.output.empty() && o.output != "none") sink = std::make_unique<HeadingSink>(o.output);
     const bool report_to_stderr = sink && sink->to_stdout();
     std::ostream& report_out = report_to_stderr ? std::cerr : std::cout;
     std::string observations_buffer;
@@ -475,8 +475,8 @@ Runner add_nmea(CLI::App& app) {
         ->check(finite_range(10, 10080))
         ->capture_default_str();
     cmd->add_option("--output", o->output,
-                    "the corrected heading out: - (standard output; the report then goes to stderr), FILE, or "
-                    "udp://HOST:PORT")->check(names_file());
+                    "the corrected heading out: - (standard output; the report then goes to stderr), FILE, "
+                    "udp://HOST:PORT, or none (not sent: the service's setting when nothing listens)")->check(names_file());
     cmd->add_option("--output-format", o->output_format, "nmea (HDG with deviation and variation, and HDT) or signalk (deltas)")
         ->capture_default_str();
     cmd->add_option("--output-talker", o->output_talker, "the talker of the sentences sent (and of the Signal K deltas' source)")->capture_default_str();
