@@ -476,7 +476,7 @@ Runner add_nmea(CLI::App& app) {
         ->capture_default_str();
     cmd->add_option("--output", o->output,
                     "the corrected heading out: - (standard output; the report then goes to stderr), FILE, "
-                    "udp://HOST:PORT, or none (not sent: the service's setting when nothing listens)")->check(names_file());
+                    "udp://HOST:PORT, or none (default: not sent)")->check(names_file());
     cmd->add_option("--output-format", o->output_format, "nmea (HDG with deviation and variation, and HDT) or signalk (deltas)")
         ->capture_default_str();
     cmd->add_option("--output-talker", o->output_talker, "the talker of the sentences sent (and of the Signal K deltas' source)")->capture_default_str();

@@ -267,6 +267,9 @@ std::vector<DefaultCheck> checks() {
         num("accuracy", "--seed", {"accuracy", "--course", "045", "--monte-carlo", "2000", "--threads", "1"}, "2"),
         num("convert", "--variation", {"convert", "--coefficients", kCurve, "--compass", "090"}, "5E"),
         val("nmea", "--variation", nmea, "WMM", "6.9E"),
+        // --output none is no --output (the service's default, packaging/etc/monitor.conf); - sends the heading.
+        val("nmea", "--output", {"nmea", "feed.nmea", "--coefficients", kCurve, "--lambda", "0.92", "--json", "--min-speed", "0"},
+            "none", "-").says("or none (default: not sent)"),
         // actualize
         val("actualize", "--date", plus(act, {"--adjustment-date", "2019-05-01"}), now, "2019-06-01").says("today"),
         num("actualize", "--max-age-years", act_old, "10"),
