@@ -70,6 +70,24 @@ foreach(component runtime dev)
     COMPONENT ${component})
 endforeach()
 install(FILES ${pkgdir}/CHANGELOG.md.gz DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/binnacle COMPONENT runtime)
+# The monitor as a service (docs/monitor.md §As a service): the unit, installed and not enabled, and its
+# configuration, a conffile. Debian's places for the prefix /usr; under the prefix for any other.
+if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
+  set(BINNACLE_SYSTEMD_UNIT_DIR /lib/systemd/system)
+else()
+  set(BINNACLE_SYSTEMD_UNIT_DIR ${CMAKE_INSTALL_PREFIX}/lib/systemd/system)
+endif()
+file(READ ${PROJECT_SOURCE_DIR}/packaging/systemd/binnacle-monitor.service unit)
+string(REPLACE "/usr/bin/binnacle " "${CMAKE_INSTALL_FULL_BINDIR}/binnacle " unit "${unit}")
+string(REPLACE "/etc/binnacle/" "${CMAKE_INSTALL_FULL_SYSCONFDIR}/binnacle/" unit "${unit}")
+string(REPLACE "/usr/share/doc/binnacle/" "${CMAKE_INSTALL_FULL_DATADIR}/doc/binnacle/" unit "${unit}")
+file(CONFIGURE OUTPUT ${pkgdir}/binnacle-monitor.service CONTENT "${unit}" @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/packaging/systemd/binnacle-monitor.service)
+install(FILES ${pkgdir}/binnacle-monitor.service DESTINATION ${BINNACLE_SYSTEMD_UNIT_DIR} COMPONENT runtime)
+install(FILES ${PROJECT_SOURCE_DIR}/packaging/etc/monitor.conf DESTINATION ${CMAKE_INSTALL_FULL_SYSCONFDIR}/binnacle
+  COMPONENT runtime)
+file(WRITE ${pkgdir}/conffiles "${CMAKE_INSTALL_FULL_SYSCONFDIR}/binnacle/monitor.conf\n")
+install(FILES ${PROJECT_SOURCE_DIR}/docs/monitor.md DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/binnacle COMPONENT runtime)
 install(FILES ${PROJECT_SOURCE_DIR}/packaging/desktop/binnacle-workbench.desktop
   DESTINATION ${CMAKE_INSTALL_DATADIR}/applications COMPONENT runtime)
 install(FILES ${PROJECT_SOURCE_DIR}/packaging/desktop/binnacle.svg
@@ -107,6 +125,7 @@ set(CPACK_DEBIAN_RUNTIME_PACKAGE_SECTION science)
 # Depends: what dpkg-shlibdeps reads off the shared libraries the two executables actually link, and the
 # font the deviation card embeds (found through fontconfig at run time, so no library names it).
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_CONTROL_EXTRA ${pkgdir}/conffiles)
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS "fonts-dejavu-core")
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_RECOMMENDS "xdg-utils, bash-completion")
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_SUGGESTS "chromium | firefox-esr | www-browser")

@@ -43,7 +43,7 @@ if readelf -d "$tmp/x/usr/bin/binnacle" | grep -q 'libcairo'; then fail "binnacl
 ok "Depends ($depends) covers every library linked"
 
 # --- lintian: no error (warnings and notes are printed for the reader).
-lintian --no-tag-display-limit "$deb" "$dev" > "$tmp/lintian.txt" 2>&1 || true
+lintian --tag-display-limit 0 "$deb" "$dev" > "$tmp/lintian.txt" 2>&1 || true
 sed 's/^/  lintian: /' "$tmp/lintian.txt" | grep -v "running with root privileges" || true
 if grep -q '^E: ' "$tmp/lintian.txt"; then fail "lintian reports errors"; fi
 ok "lintian: no errors"
