@@ -78,6 +78,8 @@ add_library(binnacle_cli_heavy OBJECT
   apps/binnacle/cmd_serve.cpp
   apps/binnacle/cmd_options.cpp
   apps/binnacle/option_table.cpp
+  apps/binnacle/man_pages.cpp
+  apps/binnacle/completion.cpp
   apps/binnacle/workbench_api.cpp
   apps/binnacle/workbench_commands.cpp
   apps/binnacle/subprocess.cpp
@@ -162,3 +164,6 @@ configure_package_config_file(cmake/binnacleConfig.cmake.in ${CMAKE_CURRENT_BINA
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/binnacleConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/binnacleConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/binnacleConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/binnacle)
+
+# The man pages and the shell completion, from the option table (binnacle options --man, --completion).
+include(cmake/man_and_completion.cmake)

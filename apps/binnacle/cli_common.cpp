@@ -56,6 +56,12 @@ CLI::Validator names_file() {
     return CLI::Validator([](std::string&) { return std::string(); }, "", names_file_validator);
 }
 
+CLI::Validator one_of(const std::vector<std::string>& values) {
+    std::string description;
+    for (const auto& v : values) description += (description.empty() ? "{" : ",") + v;
+    return CLI::Validator([](std::string&) { return std::string(); }, description + "}", "one_of");
+}
+
 CLI::Validator finite_positive() {
     return CLI::Validator(
         [](std::string& text) -> std::string {
@@ -167,7 +173,24 @@ nlohmann::ordered_json to_json(const CoefficientsDeg& c) {
             {"D", number_or_null(c.D)}, {"E", number_or_null(c.E)}};
 }
 
-void describe(CLI::App& app, const std::string& examples) { app.footer("\nExamples:\n" + examples); }
+void describe(CLI::App& app, const std::string& examples) { app.footer(std::string(examples_heading) + examples); }
+
+void describe_program(CLI::App& app, const std::string& version_text) {
+    app.description("binnacle -- ship magnetic compass deviation: swing analysis, deviation table, the single-course "
+                    "method, the compass record");
+    app.set_version_flag("--version", version_text);
+    app.require_subcommand(1);
+    describe(app,
+             "  binnacle analyze examples/swing.csv            # coefficients A..E, λ and the table\n"
+             "  binnacle table --coefficients 0.3,-4.2,2.9,1.1,-0.2 --step 10\n"
+             "  binnacle convert --coefficients 0.3,-4.2,2.9,1.1,-0.2 --magnetic 090 --variation 3W\n"
+             "  binnacle simulate --ship examples/ship.json --step 45 -o swing.csv\n"
+             "  binnacle actualize --course 045 --deviation 2.9E --hk-ratio 0.951 --lambda 0.922 \\\n"
+             "      --coefficients 0.29,1.02,-1.13,1.28,0.35         # B and C restored on one course\n"
+             "  binnacle vessel add --name Example --imo 9074729      # the compass record: vessel, compass,\n"
+             "  binnacle status --vessel 9074729                      #   swing record, actualize, status\n"
+             "Run 'binnacle COMMAND --help' for each command. Exit status: 0 ok, 1 failure, 2 bad input.");
+}
 
 }  // namespace binnacle::cli
 

@@ -73,6 +73,12 @@ CLI::Validator names_file();
 /// The name names_file() gives its validator.
 inline constexpr const char* names_file_validator = "names_file";
 
+/// Marks an option that takes one of `values`, which the library's parser of the option checks (and
+/// names the option in its error): --help shows them as "TEXT:{pdf,svg,png}", as for CLI::IsMember, and the
+/// option table reads them (enumerated_values()) for the man pages and the shell completion. It checks
+/// nothing itself, so that the one check stays the library's.
+CLI::Validator one_of(const std::vector<std::string>& values);
+
 /// Today (UTC, 00:00) as a decimal year, NOAA's convention (binnacle::decimal_year_from_date): the default
 /// date of the commands that use the WMM.
 double today_decimal_year();
@@ -99,8 +105,14 @@ GeoPosition parse_position(const std::string& lat, const std::string& lon, const
 /// True when a --variation text asks for the World Magnetic Model: "WMM" or "WMM2025", any case.
 bool names_wmm(const std::string& text);
 
-/// Adds the formatter and footer common to every subcommand (examples in --help).
+/// Adds the footer of --help: examples_heading, then `examples` (lines of "  binnacle …  # what it does").
+/// The option table reads it back (CommandInfo::examples) for the man pages.
 void describe(CLI::App& app, const std::string& examples);
+inline constexpr const char* examples_heading = "\nExamples:\n";
+
+/// The program itself (the top-level App): its description, --version (printing `version_text`), one
+/// command required, and the examples of `binnacle --help`. main.cpp and the option table both use it.
+void describe_program(CLI::App& app, const std::string& version_text);
 
 }  // namespace binnacle::cli
 

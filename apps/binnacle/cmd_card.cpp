@@ -36,9 +36,12 @@ Runner add_card(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand("card", "the printed deviation card to post by the compass (PDF, SVG or PNG)");
     cmd->add_option("--vessel", o->vessel, "name, IMO number or #id")->required();
     cmd->add_option("--compass", o->compass, "compass name or #id (default: the vessel's standard or only compass)");
-    cmd->add_option("--format", o->format, "pdf, svg or png (default: from -o's extension, else pdf)");
-    cmd->add_option("--paper", o->paper, "a4 (default) or letter; portrait");
-    cmd->add_option("--step", o->step, "the table's step of compass course: 15 (default, 24 rows) or 10 (36 rows)");
+    cmd->add_option("--format", o->format, "pdf, svg or png (default: from -o's extension, else pdf)")
+        ->check(one_of({to_string(CardFormat::pdf), to_string(CardFormat::svg), to_string(CardFormat::png)}));
+    cmd->add_option("--paper", o->paper, "a4 (default) or letter; portrait")
+        ->check(one_of({to_string(Paper::a4), to_string(Paper::letter)}));
+    cmd->add_option("--step", o->step, "the table's step of compass course: 15 (default, 24 rows) or 10 (36 rows)")
+        ->check(one_of({"15", "10"}));
     cmd->add_option("--date", o->date, "the date printed, and the validity judged on it, YYYY-MM-DD (default today)");
     cmd->add_option("-o,--output", o->output,
                     "write to this file (atomically) instead of standard output; PDF and PNG are not written to a terminal")->check(names_file());

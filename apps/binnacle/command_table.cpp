@@ -50,12 +50,14 @@ bool is_full_program() {
 #endif
 }
 
+const char* full_program_install_dir() { return BINNACLE_LIBEXEC_DIR; }
+
 int exec_full_program(char** argv) {
     namespace fs = std::filesystem;
     std::error_code ec;
     const fs::path self = fs::read_symlink("/proc/self/exe", ec);
     fs::path full = self.parent_path() / "binnacle-full";  // the build tree, or an install moved as a whole
-    if (ec || !fs::exists(full, ec)) full = fs::path(BINNACLE_LIBEXEC_DIR) / "binnacle-full";
+    if (ec || !fs::exists(full, ec)) full = fs::path(full_program_install_dir()) / "binnacle-full";
     if (!self.empty()) ::setenv("BINNACLE_PROGRAM", self.c_str(), 1);
     ::execv(full.c_str(), argv);
     std::cerr << "binnacle: cannot run " << full.string() << " (which carries this command): " << std::strerror(errno)

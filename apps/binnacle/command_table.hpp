@@ -31,4 +31,7 @@ bool is_full_program();
 /// the workbench's children run the quick one. Returns only on failure, with the exit status to use.
 int exec_full_program(char** argv);
 
+/// The install's directory of binnacle-full (<prefix>/libexec/binnacle).
+const char* full_program_install_dir();
+
 }  // namespace binnacle::cli

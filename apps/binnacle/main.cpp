@@ -23,19 +23,8 @@ int main(int argc, char** argv) {
         std::cout << version_text << std::endl;
         return std::cout ? exit_ok : exit_failure;
     }
-    CLI::App app{"binnacle -- ship magnetic compass deviation: swing analysis, deviation table, the single-course method, the compass record"};
-    app.set_version_flag("--version", version_text);
-    app.require_subcommand(1);
-    describe(app,
-             "  binnacle analyze examples/swing.csv            # coefficients A..E, λ and the table\n"
-             "  binnacle table --coefficients 0.3,-4.2,2.9,1.1,-0.2 --step 10\n"
-             "  binnacle convert --coefficients 0.3,-4.2,2.9,1.1,-0.2 --magnetic 090 --variation 3W\n"
-             "  binnacle simulate --ship examples/ship.json --step 45 -o swing.csv\n"
-             "  binnacle actualize --course 045 --deviation 2.9E --hk-ratio 0.951 --lambda 0.922 \\\n"
-             "      --coefficients 0.29,1.02,-1.13,1.28,0.35         # B and C restored on one course\n"
-             "  binnacle vessel add --name Example --imo 9074729      # the compass record: vessel, compass,\n"
-             "  binnacle status --vessel 9074729                      #   swing record, actualize, status\n"
-             "Run 'binnacle COMMAND --help' for each command. Exit status: 0 ok, 1 failure, 2 bad input.");
+    CLI::App app;
+    describe_program(app, version_text);
     // Each command adds itself to the app; the one the user named runs (command_table.cpp). Building a
     // command's options costs start-up time (CLI11 makes every option, validator and help text), so only
     // the command named by the first argument is built in full; the others are added as bare names, so

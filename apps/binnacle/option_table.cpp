@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <functional>
 
+#include "binnacle/version.hpp"
 #include "command_table.hpp"
 
 namespace binnacle::cli {
@@ -35,18 +36,31 @@ OptionInfo describe_option(CLI::Option& o) {
     return info;
 }
 
+/// The example lines of the app's --help footer (describe()): what follows examples_heading.
+std::string examples_of(const CLI::App& app) {
+    const std::string footer = app.get_footer();
+    const std::string heading = examples_heading;
+    if (footer.rfind(heading, 0) == 0) return footer.substr(heading.size());
+    const std::string lines = footer.rfind('\n', 0) == 0 ? footer.substr(1) : footer;
+    return lines;
+}
+
+CommandInfo describe_command(CLI::App& app, const std::string& path, bool has_subcommands) {
+    CommandInfo c;
+    c.path = path;
+    c.description = app.get_description();
+    c.has_subcommands = has_subcommands;
+    const CLI::Option* help = app.get_help_ptr();
+    for (CLI::Option* o : app.get_options(std::function<bool(CLI::Option*)>{}))
+        if (o != help) c.options.push_back(describe_option(*o));
+    c.examples = examples_of(app);
+    if (!c.examples.empty() && c.examples.back() != '\n') c.examples += '\n';
+    return c;
+}
+
 void walk(CLI::App& app, const std::string& path, std::vector<CommandInfo>& out) {
     const auto subs = app.get_subcommands(std::function<bool(CLI::App*)>{});
-    if (!path.empty()) {
-        CommandInfo c;
-        c.path = path;
-        c.description = app.get_description();
-        c.has_subcommands = !subs.empty();
-        const CLI::Option* help = app.get_help_ptr();
-        for (CLI::Option* o : app.get_options(std::function<bool(CLI::Option*)>{}))
-            if (o != help) c.options.push_back(describe_option(*o));
-        out.push_back(std::move(c));
-    }
+    if (!path.empty()) out.push_back(describe_command(app, path, !subs.empty()));
     for (CLI::App* sub : subs) walk(*sub, path.empty() ? sub->get_name() : path + " " + sub->get_name(), out);
 }
 
@@ -82,16 +96,32 @@ nlohmann::ordered_json option_table_json(const std::vector<CommandInfo>& table) 
         a.push_back({{"command", c.path},
                      {"description", c.description},
                      {"subcommands", c.has_subcommands},
-                     {"options", std::move(options)}});
+                     {"options", std::move(options)},
+                     {"examples", c.examples}});
     }
     return a;
 }
 
+namespace {
+const std::string program_version_text = std::string("binnacle ") + binnacle::version_string;
+}
+
 std::vector<CommandInfo> program_option_table() {
     CLI::App program;
+    describe_program(program, program_version_text);
     for (const Command& c : command_table())
         if (c.add != nullptr) c.add(program);
     return option_table(program);
+}
+
+}  // namespace binnacle::cli
+
+namespace binnacle::cli {
+
+CommandInfo program_info() {
+    CLI::App program;
+    describe_program(program, program_version_text);
+    return describe_command(program, "", true);
 }
 
 }  // namespace binnacle::cli

@@ -152,7 +152,11 @@ std::string GeomagneticModel::default_data_dir() {
     std::error_code ec;
     const fs::path source = fs::path(BINNACLE_SOURCE_DATA_DIR) / "wmm";
     if (fs::is_directory(source, ec)) return source.string();
-    return (fs::path(BINNACLE_INSTALL_DATA_DIR) / "wmm").string();
+    return installed_data_dir();
+}
+
+std::string GeomagneticModel::installed_data_dir() {
+    return (std::filesystem::path(BINNACLE_INSTALL_DATA_DIR) / "wmm").string();
 }
 
 const std::string& GeomagneticModel::name() const { return impl_->name; }

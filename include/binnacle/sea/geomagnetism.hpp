@@ -38,6 +38,8 @@ public:
     /// $BINNACLE_DATA if set (the directory holding the .wmm files), else <source>/data/wmm when it
     /// exists (a build tree), else <prefix>/share/binnacle/wmm.
     static std::string default_data_dir();
+    /// <prefix>/share/binnacle/wmm: where an installed program finds the WMM files (the man pages name it).
+    static std::string installed_data_dir();
 
     /// The elements at geodetic latitude/longitude (degrees, WGS84), height above the ellipsoid (m) and a
     /// decimal year. Throws InputError for |lat| > 90, non-finite input, a height outside the model's
