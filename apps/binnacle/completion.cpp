@@ -227,7 +227,7 @@ std::string zsh_completion(const std::vector<CommandInfo>& table, const CommandI
            "autoload -U +X bashcompinit && bashcompinit\n\n" +
            bash_completion(table, program) +
            "\n# Autoloaded for the first completion: complete this one too.\n"
-           "(( ${+compstate} )) && _bash_complete -F _binnacle_complete \"$@\"\n";
+           "if (( ${+compstate} )); then\n    _bash_complete -F _binnacle_complete \"$@\"\nfi\n";
 }
 
 }  // namespace binnacle::cli
