@@ -29,6 +29,13 @@ TEST(ManPageRoff, EscapesWhatRoffWouldReadAsMarkup) {
     EXPECT_EQ(roff_text("cut \xE2\x88"), "cut \\[uFFFD]\\[uFFFD]");
 }
 
+/// `argv` run with `input` on its standard input.
+system::ProcessResult piped(const std::vector<std::string>& argv, const std::string& input) {
+    system::ProcessOptions options;
+    options.input = input;
+    return system::run_process(argv, options);
+}
+
 TEST(ManPageRoff, APageOfHostileTextRendersWithoutWarningsAndReadsBack) {
     CommandInfo c;
     c.path = "observe sun";
@@ -46,12 +53,12 @@ TEST(ManPageRoff, APageOfHostileTextRendersWithoutWarningsAndReadsBack) {
     EXPECT_EQ(page.name, "binnacle-observe-sun");
     for (unsigned char ch : page.roff) ASSERT_LT(ch, 0x80) << "not ASCII: " << page.roff;
 
-    const auto warnings = system::run_process({"/usr/bin/groff", "-man", "-ww", "-z"}, {.input = page.roff});
+    const auto warnings = piped({"/usr/bin/groff", "-man", "-ww", "-z"}, page.roff);
     ASSERT_TRUE(warnings.exited) << warnings.err;
     EXPECT_EQ(warnings.out + warnings.err, "");
-    const auto text = system::run_process({"/usr/bin/groff", "-man", "-Tutf8", "-rLL=200n"}, {.input = page.roff});
+    const auto text = piped({"/usr/bin/groff", "-man", "-Tutf8", "-rLL=200n"}, page.roff);
     ASSERT_EQ(text.exit_code, 0) << text.err;
-    const auto plain = system::run_process({"/usr/bin/col", "-bx"}, {.input = text.out});
+    const auto plain = piped({"/usr/bin/col", "-bx"}, text.out);
     auto norm = [](const std::string& s) {
         std::string out;
         for (char ch : s) {
