@@ -40,6 +40,8 @@ public:
     /// install moved as a whole or unpacked into another root still finds its data); else
     /// <source>/data/wmm when it exists (a build tree); else <configured prefix>/share/binnacle/wmm.
     static std::string default_data_dir();
+    /// <prefix>/share/binnacle/wmm: where an installed program finds the WMM files (the man pages name it).
+    static std::string installed_data_dir();
 
     /// The elements at geodetic latitude/longitude (degrees, WGS84), height above the ellipsoid (m) and a
     /// decimal year. Throws InputError for |lat| > 90, non-finite input, a height outside the model's
