@@ -175,6 +175,26 @@ nlohmann::ordered_json to_json(const CoefficientsDeg& c) {
 
 void describe(CLI::App& app, const std::string& examples) { app.footer(std::string(examples_heading) + examples); }
 
+namespace {
+void clear_inherited(CLI::App& app, std::vector<std::string>& ancestors) {
+    for (CLI::App* sub : app.get_subcommands(std::function<bool(CLI::App*)>{})) {
+        // CLI11 gives a new subcommand its parent's footer: unless the subcommand described itself, that
+        // is some ancestor's examples, not its own.
+        if (!sub->get_footer().empty() &&
+            std::find(ancestors.begin(), ancestors.end(), sub->get_footer()) != ancestors.end())
+            sub->footer("");
+        ancestors.push_back(sub->get_footer());
+        clear_inherited(*sub, ancestors);
+        ancestors.pop_back();
+    }
+}
+}  // namespace
+
+void clear_inherited_examples(CLI::App& program) {
+    std::vector<std::string> ancestors{program.get_footer()};
+    clear_inherited(program, ancestors);
+}
+
 void describe_program(CLI::App& app, const std::string& version_text) {
     app.description("binnacle -- ship magnetic compass deviation: swing analysis, deviation table, the single-course "
                     "method, the compass record");

@@ -113,6 +113,9 @@ inline constexpr const char* examples_heading = "\nExamples:\n";
 /// The program itself (the top-level App): its description, --version (printing `version_text`), one
 /// command required, and the examples of `binnacle --help`. main.cpp and the option table both use it.
 void describe_program(CLI::App& app, const std::string& version_text);
+/// After every command is added: a subcommand that gave no examples of its own shows none, rather than
+/// the ones CLI11 copied from its parent when it was made (the program's, a group's).
+void clear_inherited_examples(CLI::App& program);
 
 }  // namespace binnacle::cli
 

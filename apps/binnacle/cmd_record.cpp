@@ -80,6 +80,12 @@ Runner add_vessel(CLI::App& app) {
              "  binnacle vessel add --name \"Example\" --imo 9074729 --call-sign SQXY\n"
              "  binnacle vessel list\n"
              "  binnacle vessel show 9074729 --json\n");
+    describe(*add,
+             "  binnacle vessel add --name \"Example\" --imo 9074729 --call-sign SQXY\n"
+             "  binnacle vessel add --name \"Training ship\" --note \"no IMO number\" --db class.db\n"
+             "The vessel is then named by its name, its IMO number or #id in every other command.\n");
+    describe(*list, "  binnacle vessel list\n  binnacle vessel list --json --db /media/usb/binnacle.db\n");
+    describe(*show, "  binnacle vessel show 9074729\n  binnacle vessel show \"Example\" --json\n  binnacle vessel show '#1'\n");
     return [o, add, list, show]() {
         const std::string path = record_path(o->db);
         if (add->parsed()) {
@@ -161,6 +167,10 @@ Runner add_compass_cmd(CLI::App& app) {
     describe(*cmd,
              "  binnacle compass add --vessel 9074729 --role standard --make \"Cassens & Plath\" --position \"monkey island\"\n"
              "  binnacle compass list --vessel 9074729\n");
+    describe(*add,
+             "  binnacle compass add --vessel 9074729 --role standard --make \"Cassens & Plath\" --position \"monkey island\"\n"
+             "  binnacle compass add --vessel 9074729 --role steering --name wheelhouse --serial 4711\n");
+    describe(*list, "  binnacle compass list --vessel 9074729\n  binnacle compass list --vessel \"Example\" --json\n");
     return [o, add]() {
         const std::string path = record_path(o->db);
         if (add->parsed()) {
@@ -237,6 +247,11 @@ Runner add_swing(CLI::App& app) {
     CLI::Option* gnss_variation = add_gnss_swing_options(rec, o->gnss_in, false);
     add_db_option(rec, o->db);
     rec->add_flag("--json", o->json, "print JSON");
+    describe(*rec,
+             "  binnacle swing record examples/swing.csv --vessel 9074729 --compass standard --date 2026-11-28 \\\n"
+             "      --place \"Szczecin\" --adjuster \"J. Kowalski\" --corrector \"B magnets;2;red forward;tray 3\"\n"
+             "  binnacle swing record check-swing.csv --vessel 9074729 --correctors-file new-correctors.json\n"
+             "  binnacle swing record examples/gnss_legs.csv --gnss --variation 4.5E --vessel 9074729 --date 2026-05-02\n");
     const Runner gnss_run = add_swing_gnss(cmd);
     CLI::App* gnss_cmd = cmd->get_subcommand("gnss");
     describe(*cmd,

@@ -30,6 +30,7 @@ Runner add_study(CLI::App& app) {
                    "replace the part between <!-- study:begin --> and <!-- study:end --> of this Markdown file")
         ->check(names_file());
     sc->add_option("-o,--output", o->output, "write to this file (atomically) instead of standard output")->check(names_file());
+    describe(*cmd, "  binnacle study single-course                          # the single-course method's study\n");
     describe(*sc,
              "  binnacle study single-course                          # print the study\n"
              "  binnacle study single-course --update docs/single-course.md\n");

@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
             app.add_subcommand(c.name);
         }
     }
+    clear_inherited_examples(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -111,6 +111,7 @@ std::vector<CommandInfo> program_option_table() {
     describe_program(program, program_version_text);
     for (const Command& c : command_table())
         if (c.add != nullptr) c.add(program);
+    clear_inherited_examples(program);
     return option_table(program);
 }
 
