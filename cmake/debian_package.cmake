@@ -95,7 +95,7 @@ install(FILES ${PROJECT_SOURCE_DIR}/packaging/desktop/binnacle.svg
 
 # What the packages carry, built without the tests and benchmarks (scripts/package builds this target).
 add_custom_target(binnacle_package_contents)
-add_dependencies(binnacle_package_contents binnacle_cli binnacle_cli_full binnacle_package_docs ${binnacle_subsystem_targets})
+add_dependencies(binnacle_package_contents binnacle_cli binnacle_cli_full binnacle_package_docs binnacle_man_and_completion ${binnacle_subsystem_targets})
 
 # --- CPack.
 set(CPACK_GENERATOR DEB)
