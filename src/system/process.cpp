@@ -38,6 +38,20 @@ struct SpawnAttr {
     SpawnAttr& operator=(const SpawnAttr&) = delete;
 };
 
+/// A server blocks SIGINT/SIGTERM in its threads to wait for them, and ignores SIGPIPE; a test runner may
+/// ignore SIGPIPE: the child starts with none blocked and with the default dispositions (plus `more_flags`).
+void clean_signal_state(SpawnAttr& attr, int more_flags) {
+    sigset_t none, defaults;
+    sigemptyset(&none);
+    sigemptyset(&defaults);
+    sigaddset(&defaults, SIGPIPE);
+    sigaddset(&defaults, SIGINT);
+    sigaddset(&defaults, SIGTERM);
+    posix_spawnattr_setsigmask(&attr.a, &none);
+    posix_spawnattr_setsigdefault(&attr.a, &defaults);
+    posix_spawnattr_setflags(&attr.a, static_cast<short>(POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF | more_flags));
+}
+
 /// Both ends close-on-exec: the child gets its copies by dup2.
 void make_pipe(int fd[2]) {
     if (::pipe2(fd, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
@@ -97,19 +111,7 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, const ProcessOp
     if (!options.cwd.empty()) posix_spawn_file_actions_addchdir_np(&act.a, options.cwd.c_str());
 
     SpawnAttr attr;
-    // A server blocks SIGINT/SIGTERM in its threads to wait for them, and ignores SIGPIPE; a test runner may
-    // ignore SIGPIPE: the child starts with none blocked and with the default dispositions.
-    sigset_t none, defaults;
-    sigemptyset(&none);
-    sigemptyset(&defaults);
-    sigaddset(&defaults, SIGPIPE);
-    sigaddset(&defaults, SIGINT);
-    sigaddset(&defaults, SIGTERM);
-    posix_spawnattr_setsigmask(&attr.a, &none);
-    posix_spawnattr_setsigdefault(&attr.a, &defaults);
-    short flags = POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF;
-    if (on_terminal) flags |= POSIX_SPAWN_SETSID;
-    posix_spawnattr_setflags(&attr.a, flags);
+    clean_signal_state(attr, on_terminal ? POSIX_SPAWN_SETSID : 0);
 
     std::vector<char*> args;
     args.reserve(argv.size() + 1);
@@ -264,15 +266,7 @@ int start_detached(const std::vector<std::string>& argv) {
     posix_spawn_file_actions_addopen(&act.a, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
     posix_spawn_file_actions_addopen(&act.a, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
     SpawnAttr attr;
-    sigset_t none, defaults;
-    sigemptyset(&none);
-    sigemptyset(&defaults);
-    sigaddset(&defaults, SIGPIPE);
-    sigaddset(&defaults, SIGINT);
-    sigaddset(&defaults, SIGTERM);
-    posix_spawnattr_setsigmask(&attr.a, &none);
-    posix_spawnattr_setsigdefault(&attr.a, &defaults);
-    posix_spawnattr_setflags(&attr.a, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSID);
+    clean_signal_state(attr, POSIX_SPAWN_SETSID);
     std::vector<char*> args;
     args.reserve(argv.size() + 1);
     for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
