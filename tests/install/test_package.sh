@@ -27,12 +27,14 @@ ok "cpack built binnacle_${version}_amd64.deb and binnacle-dev_${version}_amd64.
 mkdir -p "$tmp/x"
 dpkg-deb -x "$deb" "$tmp/x"
 depends=$(dpkg-deb -f "$deb" Depends)
+# (No pipeline here ends early: under pipefail a writer cut off by `head` or awk's `exit` fails the script.)
+ldcache=$(ldconfig -p)
 for exe in "$tmp/x/usr/bin/binnacle" "$tmp/x/usr/libexec/binnacle/binnacle-full"; do
   for lib in $(readelf -d "$exe" | sed -n 's/.*(NEEDED).*\[\(.*\)\]/\1/p'); do
-    path=$(ldconfig -p | awk -v l="$lib" '$1 == l && /x86-64/ { print $NF; exit }')
+    path=$(awk -v l="$lib" '$1 == l && /x86-64/ && !found { print $NF; found = 1 }' <<< "$ldcache")
     [ -n "$path" ] || fail "$lib (NEEDED by $exe) is not on this machine"
-    owner=$(dpkg -S "$(readlink -f "$path")" 2>/dev/null | head -n1 | cut -d: -f1) ||
-      owner=$(dpkg -S "$path" 2>/dev/null | head -n1 | cut -d: -f1)
+    owner=$(dpkg -S "$(readlink -f "$path")" 2>/dev/null | sed -n '1s/:.*//p' || true)
+    [ -n "$owner" ] || owner=$(dpkg -S "$path" 2>/dev/null | sed -n '1s/:.*//p' || true)
     [ -n "$owner" ] || fail "no Debian package owns $path ($lib)"
     names=$(sed 's/ *([^)]*)//g; s/, */\n/g; s/ *| */\n/g' <<< "$depends")
     grep -Fxq "$owner" <<< "$names" || fail "Depends lacks $owner, which has $lib: $depends"
