@@ -10,7 +10,6 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -28,6 +27,7 @@
 #include "binnacle/sea/geomagnetism.hpp"
 #include "binnacle/nmea/heading_output.hpp"
 #include "binnacle/sea/heading_reference.hpp"
+#include "binnacle/core/calendar.hpp"
 #include "binnacle/core/model.hpp"
 #include "binnacle/monitor/monitor.hpp"
 #include "binnacle/monitor/state.hpp"
@@ -261,7 +261,7 @@ int run_nmea(NmeaCliOptions& o) {
     // The state file: the observations of the last run resumed, each new one appended as it closes.
     std::optional<MonitorStateResume> resumed;
     if (!o.state.empty()) {
-        const double now = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+        const double now = binnacle::calendar::now_unix_seconds();
         resumed = resume_monitor_state(
             o.state, rt ? monitor_state_identity(table, mo, rt->vessel, rt->compass, rt->adjustment) : monitor_state_identity(table, mo),
             monitor, now);
