@@ -17,8 +17,9 @@ std::string sh_quote(const std::string& text) {
 }
 
 /// What the completion offers for an option's value: "flag" (it takes none), "one-of V…", "vessel",
-/// "file" or "value" (anything: nothing to offer).
-std::string completion_kind(const OptionInfo& o) {
+/// "compass" (--compass of a command that also takes --vessel: that vessel's compasses), "file" or
+/// "value" (anything: nothing to offer).
+std::string completion_kind(const OptionInfo& o, bool command_has_vessel = false) {
     if (o.flag) return "flag";
     if (const auto values = enumerated_values(o.type); !values.empty()) {
         std::string kind = "one-of";
@@ -27,6 +28,9 @@ std::string completion_kind(const OptionInfo& o) {
     }
     if (o.positional ? o.name == "VESSEL" : std::find(o.long_names.begin(), o.long_names.end(), "vessel") != o.long_names.end())
         return "vessel";
+    if (command_has_vessel && !o.positional &&
+        std::find(o.long_names.begin(), o.long_names.end(), "compass") != o.long_names.end())
+        return "compass";
     if (o.names_file) return "file";
     return "value";
 }
@@ -54,7 +58,42 @@ _binnacle_vessels() {
     printf '%s\n' "$b_json" | sed -n 's/^ *"name": "\(.*\)",\{0,1\}$/\1/p' | sed 's/\\"/"/g; s/\\\\/\\/g'
 }
 
-# COMPREPLY: the values of one kind (_binnacle_option_kind) that begin with $2; $3 the program, $4 the --db.
+# The compass names of the vessel $3 (as typed on the line) in the record $2, one a line, from
+# `binnacle compass list --vessel V --json`. Nothing without a vessel. Quick, errors silenced.
+_binnacle_compasses() {
+    local b_json b_db="$2" b_vessel="$3"
+    local -a b_args
+    b_vessel="${b_vessel//\\ / }"
+    case "$b_vessel" in \"*\" | \'*\') b_vessel="${b_vessel:1:${#b_vessel}-2}" ;; esac
+    [ -n "$b_vessel" ] || return 0
+    b_args=(compass list --vessel "$b_vessel" --json)
+    case "$b_db" in '~/'*) b_db="$HOME/${b_db#\~/}" ;; esac
+    [ -n "$b_db" ] && b_args+=(--db "$b_db")
+    if command -v timeout >/dev/null 2>&1; then
+        b_json=$(timeout 3 "$1" "${b_args[@]}" 2>/dev/null </dev/null)
+    else
+        b_json=$("$1" "${b_args[@]}" 2>/dev/null </dev/null)
+    fi
+    printf '%s\n' "$b_json" | sed -n 's/^ *"name": "\(.*\)",\{0,1\}$/\1/p' | sed 's/\\"/"/g; s/\\\\/\\/g'
+}
+
+# COMPREPLY: the names (one a line, $1) that begin with $2, escaped (Example\ One), or as they are after
+# an opening quote.
+_binnacle_names() {
+    local IFS=$'\n' b_name b_q
+    for b_name in $1; do
+        case "$2" in
+        \"* | \'*) [[ "$b_name" == "${2:1}"* ]] && COMPREPLY+=("$b_name") ;;
+        *)
+            b_q=$(printf '%q' "$b_name")
+            [[ "$b_q" == "$2"* ]] && COMPREPLY+=("$b_q")
+            ;;
+        esac
+    done
+}
+
+# COMPREPLY: the values of one kind (_binnacle_option_kind) that begin with $2; $3 the program, $4 the
+# --db, $5 the --vessel of the line.
 _binnacle_values() {
     local IFS=$'\n' b_name b_q
     COMPREPLY=()
@@ -67,18 +106,8 @@ _binnacle_values() {
         type compopt >/dev/null 2>&1 && compopt -o filenames 2>/dev/null
         COMPREPLY=($(compgen -f -- "$2"))
         ;;
-    vessel)
-        # A name with a space is offered escaped (Example\ One), or as it is after an opening quote.
-        for b_name in $(_binnacle_vessels "$3" "$4"); do
-            case "$2" in
-            \"* | \'*) [[ "$b_name" == "${2:1}"* ]] && COMPREPLY+=("$b_name") ;;
-            *)
-                b_q=$(printf '%q' "$b_name")
-                [[ "$b_q" == "$2"* ]] && COMPREPLY+=("$b_q")
-                ;;
-            esac
-        done
-        ;;
+    vessel) _binnacle_names "$(_binnacle_vessels "$3" "$4")" "$2" ;;
+    compass) _binnacle_names "$(_binnacle_compasses "$3" "$4" "$5")" "$2" ;;
     esac
 }
 
@@ -86,7 +115,7 @@ _binnacle_complete() {
     # Under zsh's bashcompinit: arrays from 0 and words split, as in bash.
     [ -n "${ZSH_VERSION-}" ] && emulate -L ksh
     local b_cur="${COMP_WORDS[COMP_CWORD]}" b_prog="${COMP_WORDS[0]}"
-    local b_cmd='' b_db='' b_pending='' b_positionals='' b_word b_opt b_i
+    local b_cmd='' b_db='' b_vessel='' b_pending='' b_positionals='' b_word b_opt b_i
     COMPREPLY=()
     command -v "$b_prog" >/dev/null 2>&1 || b_prog=binnacle
     # The words before the cursor: the command's path, an option waiting for its value, the --db.
@@ -95,12 +124,14 @@ _binnacle_complete() {
         if [ -n "$b_pending" ]; then
             [ "$b_word" = '=' ] && continue  # --db=FILE, split at '=' by COMP_WORDBREAKS
             [ "$b_pending" = --db ] && b_db="$b_word"
+            [ "$b_pending" = --vessel ] && b_vessel="$b_word"
             b_pending=''
             continue
         fi
         case "$b_word" in
         -*=*)
             [ "${b_word%%=*}" = --db ] && b_db="${b_word#*=}"
+            [ "${b_word%%=*}" = --vessel ] && b_vessel="${b_word#*=}"
             continue
             ;;
         -*)
@@ -119,7 +150,7 @@ _binnacle_complete() {
     if [ -n "$b_pending" ]; then
         [ "$b_cur" = '=' ] && b_cur=''
         _binnacle_option_kind "$b_cmd" "$b_pending"
-        _binnacle_values "$REPLY" "$b_cur" "$b_prog" "$b_db"
+        _binnacle_values "$REPLY" "$b_cur" "$b_prog" "$b_db" "$b_vessel"
         return 0
     fi
     case "$b_cur" in
@@ -127,7 +158,7 @@ _binnacle_complete() {
         # --by=ma as one word (a COMP_WORDBREAKS without '='): the value after the option and '='.
         b_opt="${b_cur%%=*}"
         _binnacle_option_kind "$b_cmd" "$b_opt"
-        _binnacle_values "$REPLY" "${b_cur#*=}" "$b_prog" "$b_db"
+        _binnacle_values "$REPLY" "${b_cur#*=}" "$b_prog" "$b_db" "$b_vessel"
         for b_i in "${!COMPREPLY[@]}"; do COMPREPLY[b_i]="$b_opt=${COMPREPLY[b_i]}"; done
         return 0
         ;;
@@ -173,6 +204,9 @@ std::string bash_completion(const std::vector<CommandInfo>& table, const Command
         if (c.has_subcommands) subcommands += fmt::format("    {}) REPLY={} ;;\n", key, sh_quote(completion_join(children(c.path))));
         std::vector<std::string> names;
         std::string positional_kind;
+        const bool has_vessel = std::any_of(c.options.begin(), c.options.end(), [](const OptionInfo& o) {
+            return !o.positional && std::find(o.long_names.begin(), o.long_names.end(), "vessel") != o.long_names.end();
+        });
         for (const OptionInfo& o : c.options) {
             if (o.positional) {
                 // The words of `binnacle options COMMAND` are a command's; another positional reads a file
@@ -191,7 +225,8 @@ std::string bash_completion(const std::vector<CommandInfo>& table, const Command
                 names.push_back(s);
                 pattern += (pattern.empty() ? "" : " | ") + sh_quote(c.path + "|" + s);
             }
-            if (!pattern.empty()) kinds += fmt::format("    {}) REPLY={} ;;\n", pattern, sh_quote(completion_kind(o)));
+            if (!pattern.empty())
+                kinds += fmt::format("    {}) REPLY={} ;;\n", pattern, sh_quote(completion_kind(o, has_vessel)));
         }
         names.push_back("--help");
         options += fmt::format("    {}) REPLY={} ;;\n", key, sh_quote(completion_join(names)));
@@ -211,7 +246,7 @@ std::string bash_completion(const std::vector<CommandInfo>& table, const Command
         "_binnacle_options() {\n    case \"$1\" in\n" +
         options + "    *) REPLY='--help' ;;\n    esac\n}\n" +
         "\n# What an option of a command takes ($1 the command's words, $2 the option), in REPLY: flag,\n"
-        "# one-of VALUE..., vessel, file, value (anything); '' for an option the command does not have.\n"
+        "# one-of VALUE..., vessel, compass, file, value (anything); '' for an option the command does not have.\n"
         "_binnacle_option_kind() {\n    case \"$1|$2\" in\n" +
         "    *'|-h' | *'|--help' | '|--version') REPLY=flag ;;\n" + kinds + "    *) REPLY='' ;;\n    esac\n}\n" +
         "\n# What a command's positional argument is, in REPLY: file, vessel, command, none.\n"

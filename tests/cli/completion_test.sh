@@ -4,7 +4,7 @@
 # `complete -p binnacle` names called in a `bash --norc` without the bash-completion package's helpers,
 # COMPREPLY compared with the values written out here by hand from the commands' --help. The same cases
 # under zsh's bashcompinit with the zsh file. The vessel names come from a record made by
-# `binnacle vessel add` (one name with a space).
+# `binnacle vessel add` (one name with a space), the compass names from `binnacle compass add`.
 # Usage: completion_test.sh BINNACLE COMPLETION_DIR
 set -uo pipefail
 binnacle=$(readlink -f "$1")
@@ -19,6 +19,8 @@ export PATH="$tmp/bin:/usr/bin:/bin" HOME="$tmp" BINNACLE_DB="$tmp/default.db" L
 binnacle vessel add --name "Example One" --db "$tmp/two.db" >/dev/null || exit 1
 binnacle vessel add --name Baltic --db "$tmp/two.db" >/dev/null || exit 1
 binnacle vessel add --name Elsewhere >/dev/null || exit 1  # the record of $BINNACLE_DB
+binnacle compass add --vessel "Example One" --role standard --db "$tmp/two.db" >/dev/null || exit 1
+binnacle compass add --vessel "Example One" --role steering --name "wheel house" --db "$tmp/two.db" >/dev/null || exit 1
 touch "$tmp/files/swing one.csv" "$tmp/files/swing2.csv"
 
 failures=0
@@ -108,6 +110,13 @@ for shell_name in bash zsh; do
     check $d "binnacle card --vessel " Elsewhere
     check $d "binnacle vessel show --db two.db B" Baltic
     check $d "binnacle status --db missing.db --vessel "
+    # compass names: the compasses of the --vessel on the line (a vessel without any offers none), only
+    # where --compass names a compass (convert's --compass is a course)
+    check $d "binnacle card --db two.db --vessel Example\\ One --compass " standard 'wheel\ house'
+    check $d "binnacle history --db two.db --vessel=Example\\ One --compass w" 'wheel\ house'
+    check $d "binnacle card --db two.db --vessel Baltic --compass "
+    check $d "binnacle card --db two.db --compass "
+    check $d "binnacle convert --compass "
     # an option that takes a free value offers nothing; one the command lacks does not eat a word
     check $d "binnacle table --step "
 done
