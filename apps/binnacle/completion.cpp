@@ -42,39 +42,32 @@ std::string completion_join(const std::vector<std::string>& words) {
 }
 
 constexpr const char* bash_body = R"BASH(
-# The vessel names of the record ($2: the --db of the line, or ''), one a line, from the JSON of
-# `binnacle vessel list --json` (pretty-printed: one "name" key a vessel). Quick, errors silenced.
-_binnacle_vessels() {
-    local b_json b_db="$2"
+# The "name" values, one a line, of what `$1 ARGS… --json [--db $2]` prints (pretty-printed JSON: one
+# "name" key an entry). Quick (3 s at most), errors silenced.
+_binnacle_json_names() {
+    local b_prog="$1" b_db="$2" b_json
+    shift 2
     local -a b_args
-    b_args=(vessel list --json)
+    b_args=("$@" --json)
     case "$b_db" in '~/'*) b_db="$HOME/${b_db#\~/}" ;; esac
     [ -n "$b_db" ] && b_args+=(--db "$b_db")
     if command -v timeout >/dev/null 2>&1; then
-        b_json=$(timeout 3 "$1" "${b_args[@]}" 2>/dev/null </dev/null)
+        b_json=$(timeout 3 "$b_prog" "${b_args[@]}" 2>/dev/null </dev/null)
     else
-        b_json=$("$1" "${b_args[@]}" 2>/dev/null </dev/null)
+        b_json=$("$b_prog" "${b_args[@]}" 2>/dev/null </dev/null)
     fi
     printf '%s\n' "$b_json" | sed -n 's/^ *"name": "\(.*\)",\{0,1\}$/\1/p' | sed 's/\\"/"/g; s/\\\\/\\/g'
 }
 
-# The compass names of the vessel $3 (as typed on the line) in the record $2, one a line, from
-# `binnacle compass list --vessel V --json`. Nothing without a vessel. Quick, errors silenced.
+# The vessel names of the record ($2: the --db of the line, or ''; $1 the program).
+_binnacle_vessels() { _binnacle_json_names "$1" "$2" vessel list; }
+
+# The compass names of the vessel $3 (as typed on the line) in the record $2; nothing without a vessel.
 _binnacle_compasses() {
-    local b_json b_db="$2" b_vessel="$3"
-    local -a b_args
-    b_vessel="${b_vessel//\\ / }"
+    local b_vessel="${3//\\ / }"
     case "$b_vessel" in \"*\" | \'*\') b_vessel="${b_vessel:1:${#b_vessel}-2}" ;; esac
     [ -n "$b_vessel" ] || return 0
-    b_args=(compass list --vessel "$b_vessel" --json)
-    case "$b_db" in '~/'*) b_db="$HOME/${b_db#\~/}" ;; esac
-    [ -n "$b_db" ] && b_args+=(--db "$b_db")
-    if command -v timeout >/dev/null 2>&1; then
-        b_json=$(timeout 3 "$1" "${b_args[@]}" 2>/dev/null </dev/null)
-    else
-        b_json=$("$1" "${b_args[@]}" 2>/dev/null </dev/null)
-    fi
-    printf '%s\n' "$b_json" | sed -n 's/^ *"name": "\(.*\)",\{0,1\}$/\1/p' | sed 's/\\"/"/g; s/\\\\/\\/g'
+    _binnacle_json_names "$1" "$2" compass list --vessel "$b_vessel"
 }
 
 # COMPREPLY: the names (one a line, $1) that begin with $2, escaped (Example\ One), or as they are after

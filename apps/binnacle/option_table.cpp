@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <functional>
 
-#include "binnacle/version.hpp"
+#include "build_commit.hpp"
 #include "command_table.hpp"
 
 namespace binnacle::cli {
@@ -102,13 +102,9 @@ nlohmann::ordered_json option_table_json(const std::vector<CommandInfo>& table) 
     return a;
 }
 
-namespace {
-const std::string program_version_text = std::string("binnacle ") + binnacle::version_string;
-}
-
 std::vector<CommandInfo> program_option_table() {
     CLI::App program;
-    describe_program(program, program_version_text);
+    describe_program(program, version_text());
     for (const Command& c : command_table())
         if (c.add != nullptr) c.add(program);
     clear_inherited_examples(program);
@@ -121,7 +117,7 @@ namespace binnacle::cli {
 
 CommandInfo program_info() {
     CLI::App program;
-    describe_program(program, program_version_text);
+    describe_program(program, version_text());
     return describe_command(program, "", true);
 }
 
